@@ -1,0 +1,1 @@
+"""CLI layer: click commands, rendering and the one error boundary."""

@@ -1,0 +1,1 @@
+"""Knowledge base: what the planner knows of objects, poses and the robot configuration."""

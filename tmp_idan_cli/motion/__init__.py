@@ -1,0 +1,1 @@
+"""Motion planner: OMPL planning over a small collision-checking protocol."""

@@ -1,0 +1,1 @@
+"""Scene perception: reads objects, poses and joint states from the simulator."""

@@ -1,0 +1,1 @@
+"""Schema layer: YAML loading with positions, pydantic models for domains and scenarios, ANDOR import."""

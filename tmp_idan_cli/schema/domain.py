@@ -1,0 +1,112 @@
+"""Schema layer: the pydantic model of a domain file (an AND/OR graph with its skills and costs).
+
+A domain declares one AND/OR graph G = <N, H> plus the virtual node n^v of its augmented form:
+hyper-arcs whose children include the virtual node are the entry hyper-arcs H^v.  See
+``domains/baxter-clutter.yaml`` for a commented example of the syntax.
+"""
+
+from __future__ import annotations
+
+from enum import Enum
+from typing import Annotated
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Terminal(str, Enum):
+    """How a graph ends: the success terminal solves it, a failure terminal grows the next graph."""
+
+    SUCCESS = "success"
+    FAILURE = "failure"
+
+
+class Arm(str, Enum):
+    LEFT = "left"
+    RIGHT = "right"
+
+
+class ObjectSelector(str, Enum):
+    """Which object a hyper-arc acts on.
+
+    ``target``, ``other`` (any object but the target) and ``any`` bind an object for the rest of the
+    graph, one candidate per object, chosen by cost; ``held`` acts on the object bound earlier.
+    """
+
+    TARGET = "target"
+    OTHER = "other"
+    ANY = "any"
+    HELD = "held"
+
+
+class CostTerm(str, Enum):
+    """Scene quantities a hyper-arc cost may weigh (the paper's terms, plus distance to the target)."""
+
+    BASE_DISTANCE = "base_distance"
+    LEFT_GRIPPER_DISTANCE = "left_gripper_distance"
+    RIGHT_GRIPPER_DISTANCE = "right_gripper_distance"
+    SIZE = "size"
+    TARGET_DISTANCE = "target_distance"
+
+
+class Condition(str, Enum):
+    """When a hyper-arc applies, evaluated on its object binding and the knowledge base."""
+
+    OBJECT_IS_TARGET = "object_is_target"
+    OBJECT_IS_NOT_TARGET = "object_is_not_target"
+    REACHABLE = "reachable"  # every arm of the hyper-arc's actions can reach the object (IK, no obstacles)
+
+
+class Place(str, Enum):
+    STORAGE = "storage"
+    GOAL = "goal"
+
+
+NonNegative = Annotated[float, Field(ge=0)]
+
+
+class Action(_Frozen):
+    """One step of a hyper-arc: a skill looked up by name in the TMP interface's registry."""
+
+    skill: str
+    arm: Arm
+    to: Place | Arm | None = None  # place: where it goes; handover: the receiving arm
+
+
+class Cost(_Frozen):
+    """A constant plus weighted cost terms evaluated on the scene for the bound object."""
+
+    constant: NonNegative = 0.0
+    terms: dict[CostTerm, NonNegative] = Field(default_factory=dict)
+
+
+class Node(_Frozen):
+    cost: NonNegative = 0.0
+    terminal: Terminal | None = None
+    description: str | None = None
+
+
+class HyperArc(_Frozen):
+    """Children in AND achieve the parent; several hyper-arcs into one parent are in OR."""
+
+    children: list[str] = Field(min_length=1)
+    parent: str
+    cost: NonNegative | Cost = 0.0
+    object: ObjectSelector | None = None
+    when: list[Condition] = Field(default_factory=list)
+    actions: list[Action] = Field(default_factory=list)
+    description: str | None = None
+
+
+class Domain(_Frozen):
+    """An AND/OR graph domain; the mapping order of ``nodes`` and ``hyper_arcs`` is kept."""
+
+    name: str
+    description: str | None = None
+    virtual: str | None = None  # the virtual node; None for a static graph (no augmentation)
+    goal: str | None = None  # static graphs: the node to solve; defaults to the success terminal
+    nodes: dict[str, Node]
+    hyper_arcs: dict[str, HyperArc]

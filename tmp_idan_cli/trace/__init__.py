@@ -1,0 +1,1 @@
+"""Trace: planning events, their JSON form and their rich rendering."""

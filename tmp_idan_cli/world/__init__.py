@@ -1,0 +1,1 @@
+"""World backend: the PyBullet Baxter world, its planning copy and execution."""
