@@ -1,0 +1,1 @@
+"""CLI layer: one module per subcommand."""

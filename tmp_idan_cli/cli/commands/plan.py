@@ -1,0 +1,180 @@
+"""CLI layer: ``tmp-idan plan`` and ``tmp-idan trace`` — retrieve the target, show what happened."""
+
+from __future__ import annotations
+
+import os
+import threading
+from typing import Any, Callable
+
+import click
+
+from tmp_idan_cli.cli.error_boundary import ExitCode, debug_enabled, debug_option, exit_with
+from tmp_idan_cli.cli.output import console, echo_json
+from tmp_idan_cli.motion.planners import DEFAULT_PLANNER, PLANNERS
+
+
+def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
+    options = [
+        click.argument("scenario_file", metavar="SCENARIO", type=click.Path(dir_okay=False)),
+        click.option("--seed", type=int, help="Seed of the run (motion planning); default: the scenario's seed."),
+        click.option(
+            "--depth-limit", type=click.IntRange(1), help="Most augmented graphs to grow; default: limits.depth."
+        ),
+        click.option(
+            "--selection",
+            type=click.Choice(["paper", "blockers"]),
+            help="Which object to move: the paper's cost function, or obstructing objects first. "
+            "Default: the scenario's 'selection'.",
+        ),
+        click.option(
+            "--planner",
+            type=click.Choice(list(PLANNERS)),
+            default=DEFAULT_PLANNER,
+            show_default=True,
+            help="OMPL geometric planner for every motion query.",
+        ),
+        click.option("--gui", is_flag=True, help="Open the PyBullet window to watch (default: headless)."),
+        click.option("--json", "as_json", is_flag=True, help="Print the report as JSON (events included)."),
+        debug_option,
+    ]
+    for option in reversed(options):
+        f = option(f)
+    return f
+
+
+def _progress_console() -> Any:
+    """A console on a duplicate of the real stderr, which the simulator's fd-level silencing leaves alone."""
+    from rich.console import Console
+
+    stream = click.get_text_stream("stderr")
+    try:
+        fd = stream.fileno()
+    except (AttributeError, OSError, ValueError):  # click's test runner: no real file behind it
+        return Console(file=stream, highlight=False)
+    return Console(file=os.fdopen(os.dup(fd), "w", buffering=1), highlight=False)
+
+
+class _Cancel:
+    """Ctrl-C sets a flag the planner polls between tasks (OMPL's solve() cannot be interrupted)."""
+
+    def __init__(self) -> None:
+        self.flag = threading.Event()
+
+    def __call__(self) -> bool:
+        return self.flag.is_set()
+
+
+def _execute(scenario_file: str, options: Any, observer: Any, cancel: _Cancel) -> Any:
+    from tmp_idan_cli.planning import plan_scenario
+    from tmp_idan_cli.schema.scenario_loader import load_scenario
+    from tmp_idan_cli.world.quiet import set_debug
+
+    set_debug(debug_enabled())
+    loaded = load_scenario(scenario_file)
+    for warning in loaded.warnings:
+        click.echo(str(warning), err=True)
+    import signal
+
+    previous = signal.getsignal(signal.SIGINT)
+
+    def on_sigint(signum: int, frame: Any) -> None:
+        if cancel.flag.is_set():  # a second Ctrl-C: stop at once
+            signal.signal(signal.SIGINT, previous)
+            raise KeyboardInterrupt
+        cancel.flag.set()
+        click.echo("\ntmp-idan: stopping after the current motion query (Ctrl-C again to abort)", err=True)
+
+    in_main_thread = threading.current_thread() is threading.main_thread()
+    if in_main_thread:
+        signal.signal(signal.SIGINT, on_sigint)
+    try:
+        return plan_scenario(loaded, options, observer=observer, cancel=cancel)
+    finally:
+        if in_main_thread:
+            signal.signal(signal.SIGINT, previous)
+
+
+def _finish(report: Any, as_json: bool, render: bool) -> None:
+    from tmp_idan_cli.task_planner.result import PlanStatus
+    from tmp_idan_cli.trace.report import render_summary
+
+    if as_json:
+        echo_json(report.to_json())
+    elif render:
+        render_summary(console(), report)
+    status = report.result.status
+    if status is PlanStatus.INTERRUPTED:
+        exit_with(ExitCode.INTERRUPTED)
+    if not report.result.solved:
+        exit_with(ExitCode.NOT_SOLVED)
+
+
+def _options(seed: int | None, depth_limit: int | None, selection: str | None, planner: str, gui: bool) -> Any:
+    from tmp_idan_cli.planning import PlanOptions
+
+    return PlanOptions(seed=seed, depth_limit=depth_limit, selection=selection, planner=planner, gui=gui)
+
+
+@click.command()
+@_run_options
+def plan(
+    scenario_file: str,
+    seed: int | None,
+    depth_limit: int | None,
+    selection: str | None,
+    planner: str,
+    gui: bool,
+    as_json: bool,
+) -> None:
+    """Retrieve the scenario's target with the simulated Baxter.
+
+    Grows the AND/OR graph network online (the paper's Algorithm 1): each graph picks the next
+    state by cost, its tasks are planned by OMPL and executed in PyBullet, and a graph that ends
+    with an object in storage grows the next one. Shows live progress, then a summary with the
+    paper's Table II columns and the objects moved, in order, by which arm. Exits 1 if the target
+    is not retrieved (depth limit, unreachable target).
+
+    \b
+    Example:
+      tmp-idan plan scenarios/clutter-8.yaml --seed 3
+    """
+    from tmp_idan_cli.trace.progress import LiveProgress
+
+    cancel = _Cancel()
+    options = _options(seed, depth_limit, selection, planner, gui)
+    progress_console = _progress_console()
+    with LiveProgress(progress_console, scenario_file, depth_limit) as progress:
+        report = _execute(scenario_file, options, progress, cancel)
+    _finish(report, as_json, render=True)
+
+
+@click.command()
+@_run_options
+def trace(
+    scenario_file: str,
+    seed: int | None,
+    depth_limit: int | None,
+    selection: str | None,
+    planner: str,
+    gui: bool,
+    as_json: bool,
+) -> None:
+    """Retrieve the target and print every planning event as it happens.
+
+    For each augmented graph G_i: its virtual node INIT#i and why it was grown, the feasible
+    states with their costs, the chosen state, the tasks and agents sent to the TMP interface,
+    each motion-planning attempt, each execution and the acknowledgement. With --json the events
+    are printed as one JSON report at the end instead.
+
+    \b
+    Example:
+      tmp-idan trace scenarios/clutter-4.yaml --depth-limit 5
+    """
+    from tmp_idan_cli.trace.render import TraceRenderer
+
+    cancel = _Cancel()
+    options = _options(seed, depth_limit, selection, planner, gui)
+    observer = None if as_json else TraceRenderer(console())
+    report = _execute(scenario_file, options, observer, cancel)
+    _finish(report, as_json, render=not as_json)
+

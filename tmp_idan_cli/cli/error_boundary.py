@@ -1,0 +1,83 @@
+"""CLI layer: the one place where exceptions become messages and exit codes.
+
+Library code raises; only this boundary exits.  Input errors print every problem and exit 2 with
+no traceback, Ctrl-C exits 130, anything unexpected is reported briefly with a pointer to --debug.
+"""
+
+from __future__ import annotations
+
+from enum import IntEnum
+from typing import Any
+
+import click
+
+from tmp_idan_cli.errors import InputError
+
+
+class ExitCode(IntEnum):
+    DONE = 0
+    NOT_SOLVED = 1
+    BAD_INPUT = 2
+    INTERNAL_ERROR = 3
+    INTERRUPTED = 130
+
+
+def debug_enabled(ctx: click.Context | None = None) -> bool:
+    ctx = ctx or click.get_current_context(silent=True)
+    return bool(ctx and ctx.find_root().meta.get("tmp_idan.debug"))
+
+
+def _set_debug(ctx: click.Context, _param: click.Parameter, value: bool) -> None:
+    if value:
+        ctx.find_root().meta["tmp_idan.debug"] = True
+
+
+def debug_option(f: Any) -> Any:
+    """``--debug`` on every command (and the group): show tracebacks and native console output."""
+    return click.option(
+        "--debug",
+        is_flag=True,
+        expose_value=False,
+        is_eager=True,
+        callback=_set_debug,
+        help="Show tracebacks and the simulator's and OMPL's own console output.",
+    )(f)
+
+
+def print_problems(error: InputError) -> None:
+    for problem in error.problems:
+        click.echo(str(problem), err=True)
+    for warning in error.warnings:
+        click.echo(str(warning), err=True)
+    count = len(error.problems)
+    click.echo(f"tmp-idan: {count} error{'s' if count != 1 else ''}", err=True)
+
+
+class BoundaryGroup(click.Group):
+    """A click group whose invocation maps exceptions to exit codes (see ``ExitCode``)."""
+
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except InputError as error:
+            print_problems(error)
+            ctx.exit(ExitCode.BAD_INPUT)
+        except KeyboardInterrupt:
+            click.echo("tmp-idan: interrupted", err=True)
+            ctx.exit(ExitCode.INTERRUPTED)
+        except (click.exceptions.Exit, click.ClickException, click.exceptions.Abort):
+            raise
+        except Exception as error:  # the boundary: anything else is a bug to report
+            if debug_enabled(ctx):
+                raise
+            click.echo(
+                f"tmp-idan: internal error: {type(error).__name__}: {error}\n"
+                "This is a bug. Re-run with --debug to see the traceback and report it.",
+                err=True,
+            )
+            ctx.exit(ExitCode.INTERNAL_ERROR)
+
+
+def exit_with(code: ExitCode) -> None:
+    """End the current command with an exit code."""
+    click.get_current_context().exit(int(code))

@@ -1,0 +1,36 @@
+"""CLI layer: where results go — rich for people, JSON for programs, files written atomically."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import click
+
+
+def console(stderr: bool = False) -> Any:
+    """A rich console bound to click's current streams, so CliRunner captures it too."""
+    from rich.console import Console
+
+    stream = click.get_text_stream("stderr" if stderr else "stdout")
+    return Console(file=stream, highlight=False, soft_wrap=True)
+
+
+def echo_json(data: Any) -> None:
+    click.echo(json.dumps(data, indent=2, sort_keys=False))
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Write all of ``text`` or nothing: a crash or Ctrl-C never leaves half a file behind."""
+    path = Path(path)
+    fd, tmp_name = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        os.replace(tmp_name, path)
+    except BaseException:
+        Path(tmp_name).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,82 @@
+"""Trace: the rich rendering of every planning event, one indented line or block per event."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tmp_idan_cli.task_planner import events as ev
+from tmp_idan_cli.task_planner.feasible import Candidate
+
+_ACK_STYLE = {"success": "green", "no_ik": "yellow", "no_motion_plan": "yellow", "execution_failed": "red"}
+
+
+def candidate_label(candidate: Candidate) -> str:
+    obj = f"[{candidate.object_id}]" if candidate.object_id is not None else ""
+    return f"{candidate.hyper_arc}{obj}"
+
+
+def _ms(seconds: float) -> str:
+    return f"{seconds * 1000:.1f} ms"
+
+
+class TraceRenderer:
+    """An observer for ``run_plan`` that prints each event as it happens (``tmp-idan trace``)."""
+
+    def __init__(self, console: Any, max_candidates: int = 12):
+        self.console = console
+        self.max_candidates = max_candidates
+
+    def __call__(self, event: ev.PlanEvent) -> None:
+        handler = getattr(self, f"_on_{type(event).__name__}", None)
+        if handler is not None:
+            handler(event)
+
+    def _print(self, text: str, indent: int = 0) -> None:
+        self.console.print("  " * indent + text)
+
+    def _on_TargetChecked(self, e: ev.TargetChecked) -> None:
+        reach = ", ".join(a.value for a in e.reachable) or "no arm"
+        self._print(f"[bold]target[/] {e.target}: reachable by {reach}")
+
+    def _on_GraphGrown(self, e: ev.GraphGrown) -> None:
+        why = f"after {e.reason.value.replace('_', ' ')}" if e.reason else "initial configuration"
+        self._print(f"\n[bold cyan]G{e.graph}[/]  virtual node [bold]{e.label}[/]  ({why})")
+
+    def _on_FeasibleStates(self, e: ev.FeasibleStates) -> None:
+        ranked = sorted(e.candidates, key=lambda c: c.cost)
+        shown = ", ".join(f"{candidate_label(c)} {c.cost:.3f}" for c in ranked[: self.max_candidates])
+        more = len(ranked) - self.max_candidates
+        tail = f", … {more} more" if more > 0 else ""
+        self._print(f"feasible ({len(ranked)}): {shown or 'none'}{tail}", 1)
+
+    def _on_StateChosen(self, e: ev.StateChosen) -> None:
+        self._print(f"[bold]chosen[/] {candidate_label(e.candidate)}  cost {e.cost:.3f}  ({e.strategy})", 1)
+
+    def _on_CandidateExcluded(self, e: ev.CandidateExcluded) -> None:
+        self._print(f"[yellow]excluded[/] {candidate_label(e.candidate)}: {e.status}", 1)
+
+    def _on_TaskSent(self, e: ev.TaskSent) -> None:
+        t = e.task
+        to = f" → {t.to.value}" if t.to is not None else ""
+        self._print(f"task {e.step + 1}/{e.steps}: {t.skill} {t.object_id} with {t.arm.value} arm{to}", 2)
+
+    def _on_Acknowledged(self, e: ev.Acknowledged) -> None:
+        ack = e.ack
+        for a in ack.attempts:
+            result = "[green]solved[/]" if a.solved else "[yellow]failed[/]"
+            self._print(
+                f"motion {a.planner} {a.arm.value} {a.purpose}: {result} {_ms(a.time_s)}, {a.validity_checks} checks",
+                3,
+            )
+        if ack.executions:
+            self._print(f"executed {ack.executions} trajectories in {ack.execution_s:.2f} s", 3)
+        style = _ACK_STYLE.get(ack.status.value, "white")
+        message = f" — {ack.message}" if ack.message else ""
+        self._print(f"ack [{style}]{ack.status.value}[/]{message}", 2)
+
+    def _on_GraphEnded(self, e: ev.GraphEnded) -> None:
+        at = f" at {e.terminal}" if e.terminal else ""
+        self._print(f"[bold]G{e.graph} {e.status.value}[/]{at}", 1)
+
+    def _on_PlanFinished(self, e: ev.PlanFinished) -> None:
+        self._print("")
