@@ -8,9 +8,13 @@ hyper-arcs whose children include the virtual node are the entry hyper-arcs H^v.
 from __future__ import annotations
 
 from enum import Enum
-from typing import Annotated
+from typing import Annotated, Any, Union
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, field_validator
+
+# The skills the TMP interface registers (``tmp_interface/skills.py``).  A plain tuple here so that
+# validating a domain never imports the TMP interface, pybullet or OMPL.
+KNOWN_SKILLS: tuple[str, ...] = ("pick", "handover", "place")
 
 
 class _Frozen(BaseModel):
@@ -65,7 +69,8 @@ class Place(str, Enum):
     GOAL = "goal"
 
 
-NonNegative = Annotated[float, Field(ge=0)]
+# strict: a YAML ``true`` or ``"1"`` is a mistake, not the number 1 (ints are still accepted)
+NonNegative = Annotated[float, Field(ge=0, strict=True)]
 
 
 class Action(_Frozen):
@@ -83,6 +88,18 @@ class Cost(_Frozen):
     terms: dict[CostTerm, NonNegative] = Field(default_factory=dict)
 
 
+def _cost_kind(value: Any) -> str:
+    return "cost" if isinstance(value, (dict, Cost)) else "number"
+
+
+# A number or a Cost mapping; the discriminator picks one branch so that an error is reported
+# once, against the form the author wrote, instead of once per union member.
+CostSpec = Annotated[
+    Union[Annotated[NonNegative, Tag("number")], Annotated[Cost, Tag("cost")]],
+    Discriminator(_cost_kind),
+]
+
+
 class Node(_Frozen):
     cost: NonNegative = 0.0
     terminal: Terminal | None = None
@@ -94,7 +111,7 @@ class HyperArc(_Frozen):
 
     children: list[str] = Field(min_length=1)
     parent: str
-    cost: NonNegative | Cost = 0.0
+    cost: CostSpec = 0.0
     object: ObjectSelector | None = None
     when: list[Condition] = Field(default_factory=list)
     actions: list[Action] = Field(default_factory=list)
@@ -110,3 +127,11 @@ class Domain(_Frozen):
     goal: str | None = None  # static graphs: the node to solve; defaults to the success terminal
     nodes: dict[str, Node]
     hyper_arcs: dict[str, HyperArc]
+
+    @field_validator("nodes", mode="before")
+    @classmethod
+    def _empty_nodes(cls, value: Any) -> Any:
+        # ``target_held_left:`` with nothing after it reads as null in YAML; it means ``{}``
+        if isinstance(value, dict):
+            return {k: ({} if v is None else v) for k, v in value.items()}
+        return value

@@ -1,0 +1,100 @@
+# baxter-clutter: the dual-arm AND/OR graph network of the paper's Fig. 4 (right), used for the
+# cluttered table-top experiments: retrieve a target from among cylinders and cuboids.
+#
+# One augmented graph per work-space configuration ("INIT#k" in the paper).  In each graph:
+#  * the target is picked by whichever arm can do it more cheaply and put in the goal area beside
+#    the left arm; a target picked by the right arm is handed over to the left arm first (the
+#    mirror of the objects' route to storage).  The success terminal `target_retrieved` solves
+#    the network;
+#  * otherwise one other object is picked – the one closest to the target, by either arm – and
+#    stored: objects picked by the left arm are handed over to the right arm, which places them in
+#    the storage area beside it.  The failure terminal `object_stored` ends this graph, and the
+#    next one grows on the new configuration (the network deepens).
+# Costs: picking the target is always the cheapest hyper-arc (constant 0 against 10), so it is
+# tried first; when its motion planning fails the candidate is excluded and the cheapest other
+# object follows (Algorithm 1, "Go to NextOptimalState").
+
+name: baxter-clutter
+description: Retrieve a target from clutter with Baxter's two arms (TMP-IDAN, Fig. 4 right).
+
+virtual: init                              # n^v: the current workspace configuration
+
+nodes:
+  target_held_left:   {description: the left gripper holds the target}
+  target_held_right:  {description: the right gripper holds the target}
+  object_held_left:   {description: the left gripper holds an obstructing object}
+  object_held_right:  {description: the right gripper holds an obstructing object}
+  target_retrieved:   {terminal: success, description: the target is in the goal area}
+  object_stored:      {terminal: failure, description: one obstructing object is in storage}
+
+hyper_arcs:
+  # --- the target: either arm, the cheaper one first ---------------------------------------
+  pick_target_left:
+    children: [init]
+    parent: target_held_left
+    object: target                         # binds the target for the rest of this graph
+    when: [reachable]                      # skip an arm that could not reach it even unobstructed
+    cost: {constant: 0, terms: {left_gripper_distance: 1.0}}
+    actions:
+      - {skill: pick, arm: left}
+  pick_target_right:
+    children: [init]
+    parent: target_held_right
+    object: target
+    when: [reachable]
+    cost: {constant: 0, terms: {right_gripper_distance: 1.0}}
+    actions:
+      - {skill: pick, arm: right}
+  place_target_left:
+    children: [target_held_left]
+    parent: target_retrieved
+    object: held                           # the object bound above, i.e. the target
+    cost: 1
+    actions:
+      - {skill: place, arm: left, to: goal}
+  hand_target_over:                        # the goal area is beside the left arm, out of the right's reach
+    children: [target_held_right]
+    parent: target_held_left
+    object: held
+    cost: 2
+    actions:
+      - {skill: handover, arm: right, to: left}
+
+  # --- another object: the paper's cost (distance to the base, to the gripper, size) plus the
+  # distance to the target, weighted highest, so the object closest to the target goes first ---
+  pick_other_left:
+    children: [init]
+    parent: object_held_left
+    object: other                          # one candidate per non-target object on the table
+    when: [reachable]
+    cost:
+      constant: 10
+      terms: {target_distance: 4.0, base_distance: 0.5, left_gripper_distance: 0.5, size: 1.0}
+    actions:
+      - {skill: pick, arm: left}
+  pick_other_right:
+    children: [init]
+    parent: object_held_right
+    object: other
+    when: [reachable]
+    cost:
+      constant: 10
+      terms: {target_distance: 4.0, base_distance: 0.5, right_gripper_distance: 0.5, size: 1.0}
+    actions:
+      - {skill: pick, arm: right}
+
+  # --- storage is beside the right arm: the left arm hands its object over first -------------
+  hand_over:
+    children: [object_held_left]
+    parent: object_held_right
+    object: held
+    cost: 2
+    actions:
+      - {skill: handover, arm: left, to: right}
+  store:
+    children: [object_held_right]
+    parent: object_stored
+    object: held
+    cost: 1
+    actions:
+      - {skill: place, arm: right, to: storage}

@@ -1,0 +1,31 @@
+# pick-place: the paper's toy example (Fig. 1 and Fig. 2) with Baxter's right arm only.  The red
+# target stands behind two blockers; whichever object is cheapest is picked, blockers go to
+# storage and the next graph grows, until the target is placed in the goal area.
+#
+# Also the documented example of the scenario syntax.  Positions are in Baxter's base frame
+# (x forward, y left, z up, metres); objects stand on the table top.  Optional keys and defaults:
+#   seed: 0                      planner seed (OMPL's RNG), so runs reproduce
+#   table: {center: [0.625, 0.0], size: [0.35, 0.90], height: -0.10}    top surface z = height
+#   storage: {center: [0.55, -0.58], size: [0.24, 0.20], height: -0.10} beside the right arm
+#   goal:    {center: [0.55, 0.58],  size: [0.20, 0.20], height: -0.10} beside the left arm
+#   limits: {depth: 100, motion_time_s: 1.0, motion_checks: null, execution_retries: 0}
+#            (motion_checks null: derived from motion_time_s by the motion planner)
+#   selection: paper             or blockers (move the objects blocking the target first)
+# Objects: a cylinder has radius and height, a box size [sx, sy, sz]; yaw (radians, default 0),
+# color (a name or [r, g, b]) and mass (kg, default 0.2) are optional.  Every object must fit
+# Baxter's grippers (at most 0.040 m across at its narrowest) and stand on the table apart from
+# the others.  Instead of `objects`, `clutter: {count: N, seed: S}` generates them.
+
+domain: ../domains/pick-place.yaml   # relative to this file
+seed: 1
+target: red
+description: One-arm pick and place (Fig. 2); right arm, two blockers in front of the target.
+# One arm: both areas lie on the right arm's side (the right arm reaches nothing at y ≥ 0.5).
+storage: {center: [0.45, -0.60], size: [0.20, 0.20], height: -0.10}
+goal:    {center: [0.68, -0.60], size: [0.16, 0.20], height: -0.10}
+limits: {depth: 10, motion_time_s: 1.0}
+objects:
+  - {id: red,   shape: cylinder, radius: 0.02, height: 0.12, position: [0.68, -0.20], color: red}
+  - {id: blue,  shape: cylinder, radius: 0.02, height: 0.12, position: [0.62, -0.20], color: blue}
+  - {id: green, shape: box, size: [0.035, 0.035, 0.12], position: [0.68, -0.26], yaw: 0.3, color: green}
+  - {id: gray,  shape: box, size: [0.03, 0.04, 0.10], position: [0.55, 0.10], color: gray}

@@ -1,0 +1,112 @@
+"""The domain model, its loader and its semantic checks (beyond the golden fixtures)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from schema_paths import ROOT
+
+from tmp_idan_cli.errors import SchemaError, SemanticError
+from tmp_idan_cli.schema.domain import KNOWN_SKILLS, Cost, CostTerm, Domain, HyperArc, Node, ObjectSelector
+from tmp_idan_cli.schema.domain_checks import derivable, may_bind
+from tmp_idan_cli.schema.domain_loader import load_domain, parse_domain
+
+SHIPPED = sorted((ROOT / "domains").glob("*.yaml"))
+
+
+def _domain(arcs: dict[str, dict], nodes: dict[str, dict], virtual: str | None = "v") -> Domain:
+    return Domain.model_validate({"name": "t", "virtual": virtual, "nodes": nodes, "hyper_arcs": arcs})
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+def test_shipped_domains_load_without_warnings(path: Path) -> None:
+    loaded = load_domain(str(path))
+    assert loaded.warnings == ()
+    assert loaded.domain.virtual is not None
+
+
+def test_shipped_domains_are_two() -> None:
+    assert {p.name for p in SHIPPED} >= {"pick-place.yaml", "baxter-clutter.yaml"}
+
+
+def test_baxter_clutter_shape() -> None:
+    domain = load_domain(str(ROOT / "domains" / "baxter-clutter.yaml")).domain
+    entry = [h for h, arc in domain.hyper_arcs.items() if domain.virtual in arc.children]
+    assert entry == ["pick_target_left", "pick_target_right", "pick_other_left", "pick_other_right"]
+    assert domain.nodes["target_retrieved"].terminal.value == "success"
+    assert domain.nodes["object_stored"].terminal.value == "failure"
+    pick_other = domain.hyper_arcs["pick_other_left"].cost
+    assert isinstance(pick_other, Cost) and CostTerm.TARGET_DISTANCE in pick_other.terms
+    hand_over = domain.hyper_arcs["hand_over"].actions[0]
+    assert (hand_over.skill, hand_over.arm.value, hand_over.to.value) == ("handover", "left", "right")
+
+
+def test_pick_place_is_figure_2() -> None:
+    domain = load_domain(str(ROOT / "domains" / "pick-place.yaml")).domain
+    pick = domain.hyper_arcs["pick_object"]
+    assert sorted(pick.children) == ["graspable", "gripper_empty"]
+    assert pick.object is ObjectSelector.ANY
+    assert {a.arm.value for arc in domain.hyper_arcs.values() for a in arc.actions} == {"right"}
+
+
+def test_model_refinements() -> None:
+    assert KNOWN_SKILLS == ("pick", "handover", "place")
+    # a number or a Cost mapping, one branch reported; bools are not numbers
+    assert HyperArc(children=["a"], parent="b", cost=2).cost == 2.0
+    assert isinstance(HyperArc(children=["a"], parent="b", cost={"constant": 1}).cost, Cost)
+    with pytest.raises(ValueError):
+        Node(cost=True)
+    # `node:` with nothing after it is an empty node
+    parsed = parse_domain("name: n\ngoal: b\nnodes: {a: , b: }\nhyper_arcs: {h: {children: [a], parent: b}}\n")
+    assert parsed.domain.nodes == {"a": Node(), "b": Node()}
+
+
+def test_derivable_is_a_fixpoint_and_cycle_safe() -> None:
+    nodes = {"a": {}, "b": {}, "c": {}, "d": {}}
+    domain = _domain({
+        "h1": {"children": ["v"], "parent": "a"},
+        "h2": {"children": ["a", "c"], "parent": "b"},  # AND: c is needed too
+        "h3": {"children": ["b"], "parent": "c"},  # b and c wait on each other
+        "h4": {"children": ["a"], "parent": "d"},
+    }, nodes)
+    assert derivable(domain) == {"v", "a", "d"}
+
+
+def test_static_leaves_are_derivable() -> None:
+    domain = _domain({"h": {"children": ["a", "b"], "parent": "c"}}, {"a": {}, "b": {}, "c": {}}, None)
+    assert derivable(domain) == {"a", "b", "c"}
+
+
+def test_may_bind_follows_paths() -> None:
+    domain = _domain({
+        "bind": {"children": ["v"], "parent": "a", "object": "any"},
+        "carry": {"children": ["a"], "parent": "b"},
+        "plain": {"children": ["v"], "parent": "c"},
+        "use": {"children": ["b"], "parent": "d", "object": "held"},
+        "orphan": {"children": ["c"], "parent": "d", "object": "held"},
+    }, {"a": {}, "b": {}, "c": {}, "d": {}})
+    assert may_bind(domain) == {"bind": False, "carry": True, "plain": False, "use": True, "orphan": False}
+
+
+def test_schema_errors_are_schema_error_class() -> None:
+    with pytest.raises(SchemaError) as info:
+        parse_domain("name: n\nnodes: {}\nhyper_arcs: {h: {children: [], parent: x}}\n", "s.yaml")
+    assert [str(p) for p in info.value.problems] == [
+        "s.yaml:3:28: hyper_arcs.h.children: expected at least 1 item (got 0)"]
+
+
+def test_problems_come_in_file_order() -> None:
+    text = ("name: n\nvirtual: v\nnodes: {done: {terminal: success}}\nhyper_arcs:\n"
+            "  z: {children: [v], parent: nowhere}\n  a: {children: [v, gone], parent: done}\n")
+    with pytest.raises(SemanticError) as info:
+        parse_domain(text, "o.yaml")
+    assert [(p.line, p.key_path) for p in info.value.problems] == [
+        (5, "hyper_arcs.z.parent"), (6, "hyper_arcs.a.children[1]")]
+
+
+def test_known_skills_match_the_tmp_interface_registry() -> None:
+    # the schema keeps a plain tuple so validation never imports the TMP interface; keep them equal
+    from tmp_idan_cli.tmp_interface.skills import SKILLS
+
+    assert KNOWN_SKILLS == tuple(SKILLS)

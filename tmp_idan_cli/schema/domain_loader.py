@@ -1,0 +1,56 @@
+"""Schema layer: ``load_domain()`` – a domain YAML file → a frozen ``Domain`` with its warnings.
+
+Order of work: YAML syntax (stops at once: nothing else can be trusted), then the pydantic schema and
+duplicate ids together, then – only on a schema-valid model – the semantic checks of
+``domain_checks``.  Every problem of a stage is reported, not just the first.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from pydantic import ValidationError
+
+from tmp_idan_cli.errors import Problem, SchemaError, SemanticError
+from tmp_idan_cli.schema.domain import Domain
+from tmp_idan_cli.schema.domain_checks import check_domain
+from tmp_idan_cli.schema.problems import Collector, duplicate_problems
+from tmp_idan_cli.schema.pydantic_problems import validation_problems
+from tmp_idan_cli.schema.yaml_positions import YamlDocument, load_yaml, parse_yaml
+
+
+@dataclass(frozen=True)
+class LoadedDomain:
+    """A validated domain, the file it came from (as given) and its warnings."""
+
+    domain: Domain
+    path: str
+    warnings: tuple[Problem, ...] = ()
+
+
+def domain_from_document(doc: YamlDocument) -> LoadedDomain:
+    """Validate parsed YAML as a domain; raises ``SchemaError``/``SemanticError`` with every problem."""
+    found = Collector()
+    found.add(SemanticError, duplicate_problems(doc))
+    if not isinstance(doc.data, dict):
+        found.add(SchemaError, [doc.problem((), "a domain file must be a mapping (name, nodes, hyper_arcs)")])
+        found.raise_if_errors()
+    try:
+        domain = Domain.model_validate(doc.data)
+    except ValidationError as exc:
+        found.add(SchemaError, validation_problems(exc, doc, Domain))
+        found.raise_if_errors()
+        raise AssertionError("unreachable") from exc
+    found.add(SemanticError, check_domain(domain, doc))
+    found.raise_if_errors()
+    return LoadedDomain(domain, doc.file, found.sorted_warnings())
+
+
+def load_domain(path: str) -> LoadedDomain:
+    """Load and check a domain file; ``path`` is printed in problems exactly as given."""
+    return domain_from_document(load_yaml(path))
+
+
+def parse_domain(text: str, file: str = "<string>") -> LoadedDomain:
+    """Like ``load_domain`` for YAML text (tests, converted ANDOR files)."""
+    return domain_from_document(parse_yaml(text, file))

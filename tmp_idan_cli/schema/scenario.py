@@ -1,0 +1,190 @@
+"""Schema layer: the pydantic model of a scenario file (table, areas, limits, objects or clutter).
+
+Positions are in Baxter's base frame (x forward, y left, z up, metres).  ``ScenarioFile`` is the file
+as written; ``Scenario`` is what ``load_scenario()`` returns: the same settings with the objects
+materialised (clutter generated) and the target resolved.  The default table and areas are named
+constants below, in one place, so the world engineer can tune them.
+"""
+
+from __future__ import annotations
+
+from enum import Enum
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+Positive = Annotated[float, Field(strict=True, gt=0, allow_inf_nan=False)]
+Fraction = Annotated[float, Field(strict=True, ge=0, le=1)]
+XY = tuple[Number, Number]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Region(_Frozen):
+    """An axis-aligned horizontal rectangle at a height: the table top, the storage or goal pad."""
+
+    center: XY
+    size: tuple[Positive, Positive]
+    height: Number  # z of the top surface objects stand on
+
+    @property
+    def x_range(self) -> tuple[float, float]:
+        return self.center[0] - self.size[0] / 2, self.center[0] + self.size[0] / 2
+
+    @property
+    def y_range(self) -> tuple[float, float]:
+        return self.center[1] - self.size[1] / 2, self.center[1] + self.size[1] / 2
+
+
+# The table: top at z = -0.10, front edge at x = 0.45 (clears the pedestal), x 0.45..0.80, |y| ≤ 0.45.
+DEFAULT_TABLE = Region(center=(0.625, 0.0), size=(0.35, 0.90), height=-0.10)
+# Objects stand at least this far behind the table's front edge: x 0.50..0.80 is the usable area
+# both arms are known to reach well (docs: /work/shared/notes/baxter-pybullet-ompl.md).
+USABLE_FRONT_MARGIN = 0.05
+# Storage beside the right arm, clear of the table's footprint (x 0.43..0.67, y -0.68..-0.48), as
+# in the paper's experiments; the same values as ``world/specs.py`` (the world engineer tunes both).
+DEFAULT_STORAGE = Region(center=(0.55, -0.58), size=(0.24, 0.20), height=-0.10)
+# The goal area for the target: beside the left arm, mirrored (x 0.45..0.65, y 0.48..0.68).
+DEFAULT_GOAL = Region(center=(0.55, 0.58), size=(0.20, 0.20), height=-0.10)
+# Baxter's grippers open 46.2 mm (right) and 57.7 mm (left): an object must be at most this wide
+# across some horizontal grasp direction (a cylinder of radius 2 cm fits both).
+MAX_GRASP_WIDTH = 0.040
+# Objects closer than this are reported as overlapping (contact margins, settling in simulation).
+OVERLAP_CLEARANCE = 0.002
+
+# the names the world backend renders (``world/specs.py``); anything else is written [r, g, b]
+NAMED_COLORS: dict[str, tuple[float, float, float]] = {
+    "red": (0.85, 0.1, 0.1), "green": (0.1, 0.7, 0.2), "blue": (0.15, 0.3, 0.85),
+    "yellow": (0.95, 0.85, 0.1), "orange": (0.95, 0.55, 0.1), "purple": (0.6, 0.2, 0.7),
+    "white": (0.95, 0.95, 0.95), "gray": (0.5, 0.5, 0.5), "grey": (0.5, 0.5, 0.5),
+    "black": (0.1, 0.1, 0.1), "brown": (0.55, 0.35, 0.2),
+}
+
+
+def usable_area(table: Region) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(x range, y range) where objects stand: the table top minus its front margin."""
+    (x0, x1), ys = table.x_range, table.y_range
+    return (x0 + USABLE_FRONT_MARGIN, x1), ys
+
+
+class Limits(_Frozen):
+    depth: Annotated[int, Field(strict=True, ge=1)] = 100  # augmented graphs grown at most
+    motion_time_s: Positive = 1.0  # the paper's bound per motion query
+    # validity checks per motion query: ends planning reproducibly (a wall-clock bound never does).
+    # None: the motion planner derives it from motion_time_s (``motion/planner.py``, ~8000 checks
+    # a second), so that the check budget, not the clock, ends a query.
+    motion_checks: Annotated[int, Field(strict=True, ge=2)] | None = None
+    # re-executions of a failed trajectory before acknowledging execution_failed
+    execution_retries: Annotated[int, Field(strict=True, ge=0)] = 0
+
+
+class Selection(str, Enum):
+    """How the object to move is chosen: the paper's cost only, or blockers of the target first."""
+
+    PAPER = "paper"
+    BLOCKERS = "blockers"
+
+
+def _check_color(value: Any) -> Any:
+    if isinstance(value, str):
+        if value not in NAMED_COLORS:
+            raise ValueError(f"unknown color '{value}' (expected one of: {', '.join(NAMED_COLORS)}, "
+                             "or [r, g, b] in 0..1)")
+        return value
+    if isinstance(value, (list, tuple)) and len(value) == 3 and all(
+            isinstance(c, (int, float)) and not isinstance(c, bool) and 0 <= c <= 1 for c in value):
+        return tuple(float(c) for c in value)
+    raise ValueError("a color is a name or [r, g, b] with components in 0..1")
+
+
+class _ObjectBase(_Frozen):
+    id: Annotated[str, Field(min_length=1)]
+    position: XY  # x, y of the footprint centre; the object stands on the table top
+    yaw: Number = 0.0  # radians about z
+    color: str | tuple[float, float, float] = "gray"
+    mass: Positive = 0.2  # kg: a friction grasp lifts 0.2 kg cylinders reliably
+
+    @field_validator("color", mode="before")
+    @classmethod
+    def _color(cls, value: Any) -> Any:
+        return _check_color(value)
+
+    @property
+    def rgb(self) -> tuple[float, float, float]:
+        return NAMED_COLORS[self.color] if isinstance(self.color, str) else self.color
+
+
+class Cylinder(_ObjectBase):
+    shape: Literal["cylinder"]
+    radius: Positive
+    height: Positive
+
+    @property
+    def grasp_width(self) -> float:
+        """The narrowest horizontal width across some grasp direction."""
+        return 2 * self.radius
+
+
+class Box(_ObjectBase):
+    shape: Literal["box"]
+    size: tuple[Positive, Positive, Positive]  # sx, sy, sz before the yaw
+
+    @property
+    def height(self) -> float:
+        return self.size[2]
+
+    @property
+    def grasp_width(self) -> float:
+        return min(self.size[0], self.size[1])
+
+
+# the ``shape`` key picks the model, so an error speaks of the shape the author chose
+SceneObject = Annotated[Union[Cylinder, Box], Field(discriminator="shape")]
+
+
+class Clutter(_Frozen):
+    """Objects generated deterministically on the usable area; the target is drawn by the seed."""
+
+    count: Annotated[int, Field(strict=True, ge=1, le=200)]
+    seed: Annotated[int, Field(strict=True)] | None = None  # default: the scenario's seed
+    cylinders_fraction: Fraction = 0.5
+    radius: tuple[Positive, Positive] = (0.015, 0.020)  # cylinders: radius range
+    box_side: tuple[Positive, Positive] = (0.025, 0.035)  # boxes: footprint side range
+    height: tuple[Positive, Positive] = (0.10, 0.14)  # both: height range
+    clearance: Annotated[float, Field(strict=True, ge=0)] = 0.006  # gap kept between objects
+
+
+class _ScenarioBase(_Frozen):
+    domain: str  # relative to the scenario file
+    seed: Annotated[int, Field(strict=True)] = 0
+    table: Region = DEFAULT_TABLE
+    storage: Region = DEFAULT_STORAGE
+    goal: Region = DEFAULT_GOAL
+    limits: Limits = Limits()
+    selection: Selection = Selection.PAPER
+    description: str | None = None
+
+
+class ScenarioFile(_ScenarioBase):
+    """A scenario as written: exactly one of ``objects`` and ``clutter``."""
+
+    target: str | None = None  # required with objects; with clutter, drawn by the seed if absent
+    objects: list[SceneObject] | None = None
+    clutter: Clutter | None = None
+
+
+class Scenario(_ScenarioBase):
+    """A resolved scenario: objects materialised, the target known, ``domain`` resolved to a path."""
+
+    target: str
+    objects: tuple[SceneObject, ...]
+    clutter: Clutter | None = None  # kept to say where the objects came from
+
+    def object(self, object_id: str) -> Cylinder | Box:
+        for obj in self.objects:
+            if obj.id == object_id:
+                return obj
+        raise KeyError(object_id)
