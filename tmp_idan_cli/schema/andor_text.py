@@ -113,7 +113,7 @@ class _Reader:
         return value
 
 
-def parse_andor(text: str, file: str = "<string>") -> LoadedDomain:
+def parse_andor(text: str, file: str = "<string>", *, goal_required: bool = True) -> LoadedDomain:
     """Read ANDOR text into a static ``Domain`` (no virtual node; ``goal`` is the file's goal)."""
     reader = _Reader(text, file)
     header = reader.next_line("the header " + _HEADER)
@@ -132,7 +132,7 @@ def parse_andor(text: str, file: str = "<string>") -> LoadedDomain:
         reader.semantic(header, 2, ("goal",), f"unknown goal node '{goal}'")
     reader.found.raise_if_errors()
     domain = Domain(name=name, goal=goal, nodes=nodes, hyper_arcs=arcs)
-    reader.found.add(SemanticError, check_domain(domain, at))
+    reader.found.add(SemanticError, check_domain(domain, at, goal_required=goal_required))
     reader.found.raise_if_errors()
     return LoadedDomain(domain, file, reader.found.sorted_warnings())
 
@@ -211,6 +211,6 @@ def _read_child(reader: _Reader, arc: str, index: int, k: int, nodes: dict[str, 
     return line.number, line.tokens[0]
 
 
-def read_andor(path: str) -> LoadedDomain:
+def read_andor(path: str, *, goal_required: bool = True) -> LoadedDomain:
     """Read an ANDOR ``.txt`` file; ``path`` is printed in problems exactly as given."""
-    return parse_andor(read_text(path), path)
+    return parse_andor(read_text(path), path, goal_required=goal_required)

@@ -78,8 +78,11 @@ def may_bind(domain: Domain) -> dict[str, bool]:
     return {name: any(c in node_binds for c in arc.children) for name, arc in domain.hyper_arcs.items()}
 
 
-def check_domain(domain: Domain, at: Locator) -> list[Problem]:
+def check_domain(domain: Domain, at: Locator, *, goal_required: bool = True) -> list[Problem]:
     """Every semantic error and warning of ``domain``, positioned by ``at``.
+
+    ``goal_required=False`` (``tmp-idan solve``) reports an unreachable goal as a warning: there,
+    "cannot be solved" is the answer asked for, not bad input.
 
     When a hyper-arc names an unknown node, the reachability and binding checks are skipped, and the
     arm check runs only on an otherwise error-free domain: their findings would be consequences of
@@ -89,7 +92,7 @@ def check_domain(domain: Domain, at: Locator) -> list[Problem]:
     if not any(p.message.startswith("unknown node") for p in problems):
         # reachability and binding rest on the graph's references: on a broken graph they would
         # only repeat the unknown-node errors as consequences
-        problems += _check_reachability(domain, at)
+        problems += _check_reachability(domain, at, goal_required)
         problems += _check_objects(domain, at)
     for name, arc in domain.hyper_arcs.items():
         problems += _check_actions(name, arc, at)
@@ -154,7 +157,7 @@ def _check_goal(domain: Domain, at: Locator) -> list[Problem]:
     return []
 
 
-def _check_reachability(domain: Domain, at: Locator) -> list[Problem]:
+def _check_reachability(domain: Domain, at: Locator, goal_required: bool) -> list[Problem]:
     out: list[Problem] = []
     reached = derivable(domain)
     parents = {arc.parent for arc in domain.hyper_arcs.values()}
@@ -171,8 +174,9 @@ def _check_reachability(domain: Domain, at: Locator) -> list[Problem]:
     for node in ends:
         if node in domain.nodes and node not in reached:
             what = "terminal" if domain.nodes[node].terminal is not None else "goal"
+            severity = Severity.ERROR if goal_required else Severity.WARNING
             out.append(at.problem(("nodes", node), f"{what} '{node}' can never be reached: no choice of "
-                                  f"hyper-arcs leads to it from {start}", at_key=True))
+                                  f"hyper-arcs leads to it from {start}", at_key=True, severity=severity))
     for node in domain.nodes:
         if node in parents and node not in reached and node not in ends:
             out.append(at.problem(("nodes", node), f"node '{node}' can never be achieved from {start}",

@@ -28,7 +28,7 @@ class LoadedDomain:
     warnings: tuple[Problem, ...] = ()
 
 
-def domain_from_document(doc: YamlDocument) -> LoadedDomain:
+def domain_from_document(doc: YamlDocument, *, goal_required: bool = True) -> LoadedDomain:
     """Validate parsed YAML as a domain; raises ``SchemaError``/``SemanticError`` with every problem."""
     found = Collector()
     found.add(SemanticError, duplicate_problems(doc))
@@ -41,14 +41,17 @@ def domain_from_document(doc: YamlDocument) -> LoadedDomain:
         found.add(SchemaError, validation_problems(exc, doc, Domain))
         found.raise_if_errors()
         raise AssertionError("unreachable") from exc
-    found.add(SemanticError, check_domain(domain, doc))
+    found.add(SemanticError, check_domain(domain, doc, goal_required=goal_required))
     found.raise_if_errors()
     return LoadedDomain(domain, doc.file, found.sorted_warnings())
 
 
-def load_domain(path: str) -> LoadedDomain:
-    """Load and check a domain file; ``path`` is printed in problems exactly as given."""
-    return domain_from_document(load_yaml(path))
+def load_domain(path: str, *, goal_required: bool = True) -> LoadedDomain:
+    """Load and check a domain file; ``path`` is printed in problems exactly as given.
+
+    ``goal_required=False`` turns an unreachable goal into a warning (see ``check_domain``).
+    """
+    return domain_from_document(load_yaml(path), goal_required=goal_required)
 
 
 def parse_domain(text: str, file: str = "<string>") -> LoadedDomain:

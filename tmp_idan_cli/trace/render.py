@@ -11,8 +11,11 @@ _ACK_STYLE = {"success": "green", "no_ik": "yellow", "no_motion_plan": "yellow",
 
 
 def candidate_label(candidate: Candidate) -> str:
-    obj = f"[{candidate.object_id}]" if candidate.object_id is not None else ""
-    return f"{candidate.hyper_arc}{obj}"
+    """``hyper_arc(object)``, escaped: rich would read ``[object]`` as markup."""
+    from rich.markup import escape
+
+    obj = f"({candidate.object_id})" if candidate.object_id is not None else ""
+    return escape(f"{candidate.hyper_arc}{obj}")
 
 
 def _ms(seconds: float) -> str:

@@ -25,15 +25,15 @@ def is_andor(path: str, file_format: str) -> bool:
     return file_format == "andor" or (file_format == "auto" and Path(path).suffix.lower() == ".txt")
 
 
-def load_graph_file(path: str, file_format: str) -> Any:
+def load_graph_file(path: str, file_format: str, *, goal_required: bool = True) -> Any:
     """A ``LoadedDomain`` from a domain YAML or an ANDOR text file; raises ``InputError``."""
     if is_andor(path, file_format):
         from tmp_idan_cli.schema.andor_text import read_andor
 
-        return read_andor(path)
+        return read_andor(path, goal_required=goal_required)
     from tmp_idan_cli.schema.domain_loader import load_domain
 
-    return load_domain(path)
+    return load_domain(path, goal_required=goal_required)
 
 
 def echo_warnings(loaded: Any) -> None:

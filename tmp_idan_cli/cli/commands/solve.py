@@ -30,7 +30,7 @@ def solve(graph_file: str, goal: str | None, file_format: str, as_json: bool) ->
     from tmp_idan_cli.andor.solve import solve as solve_graph
     from tmp_idan_cli.errors import Problem, SemanticError
 
-    loaded = load_graph_file(graph_file, file_format)
+    loaded = load_graph_file(graph_file, file_format, goal_required=False)
     echo_warnings(loaded)
     graph = AndOrGraph.from_domain(loaded.domain)
     if goal is not None and goal not in graph.node_index:
