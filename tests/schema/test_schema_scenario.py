@@ -146,3 +146,22 @@ def test_clutter_table_full() -> None:
     with pytest.raises(TableFull) as info:
         generate_clutter(Clutter(count=40), 1, small)
     assert 0 < info.value.placed < 40
+
+
+def test_clutter_gathers_around_the_target() -> None:
+    import math
+
+    for seed in range(5):
+        generated = generate_clutter(Clutter(count=8), seed, DEFAULT_TABLE)
+        target = next(o for o in generated.objects if o.id == generated.target)
+        nearest = sorted(math.dist(o.position, target.position) for o in generated.objects if o is not target)
+        # the default spread (0.10 m) widens only when full: 7 neighbours fit well inside 0.2 m
+        assert nearest[-1] < 0.2, (seed, nearest)
+
+
+def test_clutter_without_spread_uses_the_whole_table() -> None:
+    import math
+
+    spread_out = generate_clutter(Clutter(count=8, spread=None), 3, DEFAULT_TABLE)
+    target = next(o for o in spread_out.objects if o.id == spread_out.target)
+    assert max(math.dist(o.position, target.position) for o in spread_out.objects) > 0.2

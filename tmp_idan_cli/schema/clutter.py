@@ -1,8 +1,10 @@
 """Schema layer: deterministic clutter – ``clutter: {count, seed}`` → non-overlapping table objects.
 
-Random sequential placement on the usable table area with ``random.Random(seed)``: the same spec
-and seed give the same objects on every machine.  Objects are sized to fit Baxter's grippers;
-the target is drawn by the same generator and coloured red, the others from a palette.
+Random sequential placement with ``random.Random(seed)``: the same spec and seed give the same
+objects on every machine.  The target (drawn by the seed unless named, coloured red) is placed
+first, anywhere on the usable area; the others gather around it within ``spread``, the circle
+widening whenever it is full, so the target is really cluttered as on the paper's tables.
+Objects are sized to fit Baxter's grippers.
 """
 
 from __future__ import annotations
@@ -19,6 +21,9 @@ PALETTE = ("blue", "green", "yellow", "orange", "purple", "brown", "gray", "whit
 # positions tried per object before the table counts as full: enough for 64 objects (about 40 %
 # of the usable area) to place in a few thousand draws in total
 TRIES_PER_OBJECT = 4000
+# draws around the target before the clutter circle widens, and by how much
+TRIES_PER_SPREAD = 60
+SPREAD_GROWTH = 1.15
 
 
 class TableFull(Exception):
@@ -58,27 +63,44 @@ def generate_clutter(spec: Clutter, seed: int, table: Region, target: str | None
     """Place ``spec.count`` objects; raises ``TableFull`` when the area cannot hold them."""
     rng = random.Random(seed)
     xs, ys = usable_area(table)
-    placed: list[tuple[Cylinder | Box, Footprint]] = []
-    for index in range(spec.count):
+    ids = [object_id(i, spec.count) for i in range(spec.count)]
+    drawn = rng.randrange(spec.count)
+    target_index = ids.index(target) if target in ids else drawn
+    # the target first, so the others can gather around it; ids stay in index order
+    order = [target_index] + [i for i in range(spec.count) if i != target_index]
+    placed: dict[int, tuple[Cylinder | Box, Footprint]] = {}
+    spread = spec.spread
+    diagonal = math.hypot(xs[1] - xs[0], ys[1] - ys[0])
+    for index in order:
         shape, dims = _draw_shape(rng, spec)
         probe = footprint(_make(shape, dims, "probe", 0.0, 0.0))
         hx, hy = probe.extent()
         if xs[1] - xs[0] < 2 * hx or ys[1] - ys[0] < 2 * hy:
-            raise TableFull(index, spec.count)
-        for _ in range(TRIES_PER_OBJECT):
-            x = round(rng.uniform(xs[0] + hx, xs[1] - hx), 4)
-            y = round(rng.uniform(ys[0] + hy, ys[1] - hy), 4)
+            raise TableFull(len(placed), spec.count)
+        centre = placed[target_index][1] if placed and spread is not None else None
+        for attempt in range(TRIES_PER_OBJECT):
+            if centre is not None and spread is not None and spread > diagonal:
+                centre = None  # the circle covers the whole area: draw uniformly from now on
+            if centre is None:
+                x = rng.uniform(xs[0] + hx, xs[1] - hx)
+                y = rng.uniform(ys[0] + hy, ys[1] - hy)
+            else:
+                if attempt and attempt % TRIES_PER_SPREAD == 0:
+                    spread = spread * SPREAD_GROWTH if spread is not None else None
+                angle, r = rng.uniform(0.0, 2 * math.pi), spread * math.sqrt(rng.random())
+                x, y = centre.x + r * math.cos(angle), centre.y + r * math.sin(angle)
+                if not (xs[0] + hx <= x <= xs[1] - hx and ys[0] + hy <= y <= ys[1] - hy):
+                    continue
+            x, y = round(x, 4), round(y, 4)
             candidate = Footprint(x, y, probe.yaw, probe.radius, probe.half)
-            if not any(too_close(candidate, other, spec.clearance) for _, other in placed):
+            if not any(too_close(candidate, other, spec.clearance) for _, other in placed.values()):
                 break
         else:
-            raise TableFull(index, spec.count)
-        placed.append((_make(shape, dims, object_id(index, spec.count), x, y), candidate))
-    objects = [obj for obj, _ in placed]
-    drawn = objects[rng.randrange(len(objects))].id
-    chosen = target if target is not None else drawn
+            raise TableFull(len(placed), spec.count)
+        placed[index] = (_make(shape, dims, ids[index], x, y), candidate)
+    chosen = target if target is not None else ids[target_index]
     coloured = tuple(
-        obj.model_copy(update={"color": TARGET_COLOR if obj.id == chosen else PALETTE[i % len(PALETTE)]})
-        for i, obj in enumerate(objects)
+        placed[i][0].model_copy(update={"color": TARGET_COLOR if ids[i] == chosen else PALETTE[i % len(PALETTE)]})
+        for i in range(spec.count)
     )
     return GeneratedClutter(coloured, chosen)

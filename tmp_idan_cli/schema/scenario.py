@@ -155,6 +155,9 @@ class Clutter(_Frozen):
     box_side: tuple[Positive, Positive] = (0.025, 0.035)  # boxes: footprint side range
     height: tuple[Positive, Positive] = (0.10, 0.14)  # both: height range
     clearance: Annotated[float, Field(strict=True, ge=0)] = 0.006  # gap kept between objects
+    # clutter gathers around the target, as on the paper's tables: the others are drawn within
+    # this distance of it, the circle widening as it fills; null spreads them over the whole table
+    spread: Positive | None = 0.10
 
 
 class _ScenarioBase(_Frozen):
