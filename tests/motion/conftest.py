@@ -1,0 +1,6 @@
+"""Lets the motion tests import their doubles (``worlds``) beside them."""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parent))

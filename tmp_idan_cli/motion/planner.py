@@ -1,0 +1,155 @@
+"""Motion planner: ``plan_motion``, one joint-space query from start to goal over the protocol.
+
+Order of work: bounds and validity of start and goal, the straight line (returned as is when
+valid), one OMPL search, simplification, then a dense joint-space re-check of the path that is
+returned; the simplified path falls back to the raw one if it fails that re-check. All of it runs
+on one budget of validity checks (reproducible) and a wall-clock bound (a safety net).
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Callable, Sequence
+
+from tmp_idan_cli.motion.budget import CheckBudget, StopReason, sigint_stops
+from tmp_idan_cli.motion.path_check import first_invalid, motion_is_valid, path_length
+from tmp_idan_cli.motion.planners import DEFAULT_PLANNER, get_spec
+from tmp_idan_cli.motion.protocol import ConfigurationSpace, dimension, resolution_of, within_bounds
+from tmp_idan_cli.motion.result import Config, MotionResult, MotionStatus
+
+# Default budget: validity checks per second of ``time_limit_s``, so that a query normally ends
+# on the count (which reproduces) well before the clock (which does not). Measured on this 2-core
+# machine under a load of 1-2: the planner adds ~8.5 us a check; the PyBullet world (16 cylinders)
+# planned 14,500-15,900 checks/s over random left-arm queries, while its check alone costs
+# 110-135 us at uniformly random configurations. At 140 us a check 5,000 checks take 0.7 s,
+# leaving room for the +-30 % of load; 8,000 or 12,000 solved no more of those queries (18/20).
+CHECKS_PER_SECOND = 5_000
+
+# The share of max_checks kept back from the search for simplifying the path it finds: a raw
+# RRT path is several times longer than needed, and a hopeless query may as well stop earlier.
+SIMPLIFY_SHARE = 0.2
+
+DIRECT = "direct"
+
+
+def default_max_checks(time_limit_s: float) -> int:
+    """The check budget that normally ends a query before ``time_limit_s`` does."""
+    return max(1, int(CHECKS_PER_SECOND * time_limit_s))
+
+
+def plan_motion(
+    space: ConfigurationSpace,
+    start: Sequence[float],
+    goal: Sequence[float],
+    *,
+    planner: str = DEFAULT_PLANNER,
+    time_limit_s: float = 1.0,
+    max_checks: int | None = None,
+    seed: int = 0,
+    simplify: bool = True,
+    cancel: Callable[[], bool] | None = None,
+    try_direct: bool = True,
+    anytime: bool = False,
+    debug: bool = False,
+) -> MotionResult:
+    """Plan a collision-free joint-space path from ``start`` to ``goal`` in ``space``.
+
+    ``max_checks`` (default: ``default_max_checks(time_limit_s)``) bounds the validity checks of
+    the search and simplification (the search may use all but ``SIMPLIFY_SHARE`` of it); with the
+    same seed the same query gives the same path unless ``time_limit_s`` fires first. The dense
+    re-check of the returned path comes on top; ``time_limit_s`` bounds all but that re-check.
+    ``anytime`` lets optimizing planners
+    spend the whole budget improving their path instead of returning the first one.
+    A ``KeyboardInterrupt`` or an exception from ``is_valid`` ends the search and is re-raised.
+    Not thread-safe: OMPL's seed is process-wide, so plan one query at a time.
+    """
+    t0 = time.perf_counter()
+    spec = get_spec(planner)
+    n = dimension(space)
+    q0, q1 = _config(start, n, "start"), _config(goal, n, "goal")
+    if time_limit_s <= 0:
+        raise ValueError(f"time_limit_s must be positive, not {time_limit_s}")
+    if not 0 <= seed < 2**32 - 1:
+        raise ValueError(f"seed must be in [0, 2**32 - 2], not {seed}")
+    checks = default_max_checks(time_limit_s) if max_checks is None else max_checks
+    if checks < 2:
+        raise ValueError(f"max_checks must be at least 2 (start and goal), not {checks}")
+    step = resolution_of(space)
+    budget = CheckBudget(space, max(2, checks - int(SIMPLIFY_SHARE * checks)), time_limit_s, cancel)
+
+    def done(
+        status: MotionStatus, path: tuple[Config, ...] = (), name: str = planner, msg: str = ""
+    ) -> MotionResult:
+        budget.raise_error()
+        return MotionResult(
+            status=status,
+            path=path,
+            planner=name,
+            time_s=time.perf_counter() - t0,
+            validity_checks=budget.count,
+            path_length=path_length(path) if path else None,
+            message=msg,
+            hit_time_limit=budget.stopped is StopReason.TIME,
+        )
+
+    for q, bad, label in ((q0, MotionStatus.INVALID_START, "start"), (q1, MotionStatus.INVALID_GOAL, "goal")):
+        if not within_bounds(space, q):
+            return done(bad, msg=f"{label} is outside the joint limits")
+        if not budget.check(q):
+            if budget.stopped is not None:
+                return done(_stopped_status(budget), msg=_stop_message(budget))
+            return done(bad, msg=f"{label} is in collision")
+
+    if try_direct:
+        if motion_is_valid(budget.check, q0, q1, step):
+            return done(MotionStatus.SOLVED, (q0, q1), DIRECT, "straight line is valid")
+        if budget.stopped is not None:
+            return done(_stopped_status(budget), msg=_stop_message(budget))
+
+    from tmp_idan_cli.motion import ompl_search  # lazily: `tmp-idan validate` never loads OMPL
+
+    ompl_search.set_quiet(debug)
+    ompl_search.seed_rng(seed)
+    with sigint_stops(budget):
+        outcome = ompl_search.search(
+            space, q0, q1, spec, budget,
+            resolution=step, time_limit_s=time_limit_s, anytime=anytime,
+            simplify_max_checks=checks if simplify else None,
+        )
+    budget.raise_error()
+    if outcome.raw is None:
+        if budget.stopped is not None:
+            return done(_stopped_status(budget), msg=_stop_message(budget))
+        return done(MotionStatus.NO_PATH, msg=f"{planner} found no path ({outcome.status})")
+
+    for candidate in (outcome.simplified, outcome.raw):
+        if candidate is None:
+            continue
+        path = _pin_ends(candidate, q0, q1)
+        if first_invalid(budget.unbudgeted, path, step) is None:
+            return done(MotionStatus.SOLVED, path)
+    return done(MotionStatus.NO_PATH, msg=f"{planner}'s path failed the dense re-check")
+
+
+def _config(q: Sequence[float], n: int, label: str) -> Config:
+    if len(q) != n:
+        raise ValueError(f"{label} has {len(q)} joint values, the space has {n}")
+    return tuple(float(v) for v in q)
+
+
+def _pin_ends(path: tuple[Config, ...], q0: Config, q1: Config) -> tuple[Config, ...]:
+    """The path with its ends exactly the caller's start and goal (OMPL copies them bit for bit,
+    but a goal reached within OMPL's threshold may differ in the last digit)."""
+    return (q0, *path[1:-1], q1) if len(path) >= 2 else (q0, q1)
+
+
+def _stopped_status(budget: CheckBudget) -> MotionStatus:
+    return MotionStatus.CANCELLED if budget.stopped is StopReason.CANCELLED else MotionStatus.NO_PATH
+
+
+def _stop_message(budget: CheckBudget) -> str:
+    if budget.stopped is StopReason.CHECKS:
+        return f"no path within the search's {budget.max_checks} validity checks"
+    if budget.stopped is StopReason.TIME:
+        return "no path within the time limit"
+    return "cancelled"
