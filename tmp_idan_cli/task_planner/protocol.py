@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Protocol, Sequence
+from typing import Protocol, Sequence, runtime_checkable
 
 from tmp_idan_cli.schema.domain import Arm, CostTerm, Place
 
@@ -78,6 +78,33 @@ class SceneView(Protocol):
 
     def reachable(self, object_id: str, arm: Arm) -> bool:
         """Whether the arm could grasp the object were nothing in the way."""
+
+
+@runtime_checkable
+class ColumnSceneView(Protocol):
+    """Optional bulk form of ``SceneView``'s queries: one call per term or arm instead of per object.
+
+    A knowledge base that can vectorize (numpy over all objects) implements these as well; the
+    engine then asks a whole column at once.  The engine detects them with ``getattr``.
+    """
+
+    def cost_column(self, term: CostTerm, object_ids: Sequence[str]) -> Sequence[float]:
+        """``[cost_term(term, o) for o in object_ids]``."""
+
+    def reachable_column(self, object_ids: Sequence[str], arm: Arm) -> Sequence[bool]:
+        """``[reachable(o, arm) for o in object_ids]``."""
+
+
+@runtime_checkable
+class BlockerSource(Protocol):
+    """Optional, on the ``SceneView`` or the ``TaskExecutor``: objects now obstructing the target.
+
+    The ``blockers`` selection strategy moves these first (e.g. the objects the last failed motion
+    plan to the target collided with).  Asked before every NextOptimalState.
+    """
+
+    def blockers(self) -> Sequence[str]:
+        """Object ids, any order; ids no longer on the table are ignored."""
 
 
 class TaskExecutor(Protocol):

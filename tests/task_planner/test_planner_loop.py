@@ -1,0 +1,207 @@
+"""Algorithm 1: network growth, transitions, stopping conditions, interruption, engine time."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+
+from planner_doubles import EXEC_FAILED, NO_IK, NO_PLAN, OK, BlockingScene, ScriptedExecutor, Step, TableScene
+from tmp_idan_cli.andor.augmented import GraphStatus
+from tmp_idan_cli.andor.network import Transition, TransitionReason
+from tmp_idan_cli.bench.engine import clutter_domain
+from tmp_idan_cli.schema.domain import Arm, CostTerm
+from tmp_idan_cli.schema.domain_loader import load_domain
+from tmp_idan_cli.task_planner.events import StateChosen
+from tmp_idan_cli.task_planner.loop import run_plan
+from tmp_idan_cli.task_planner.result import MovedObject, PlanStatus
+
+TD, LG, RG = CostTerm.TARGET_DISTANCE, CostTerm.LEFT_GRIPPER_DISTANCE, CostTerm.RIGHT_GRIPPER_DISTANCE
+R = TransitionReason
+L, Rt = Arm.LEFT, Arm.RIGHT
+
+
+def _terms(*others: str) -> dict[str, dict[CostTerm, float]]:
+    # The left arm is nearer everything; objects nearer the target come first in the given order.
+    terms = {"red": {LG: 0.2, RG: 0.3}}
+    for i, name in enumerate(others):
+        terms[name] = {TD: 0.1 * (i + 1), RG: 0.2}
+    return terms
+
+
+def _store_left(obj: str) -> list[Step]:
+    return [("pick", obj, "left", OK), ("handover", obj, "left", OK), ("place", obj, "right", OK)]
+
+
+GROWTH_SCRIPT: list[Step] = [
+    # G0: the target fails with both arms, b1 is picked left, handed over and stored
+    ("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_IK), *_store_left("b1"),
+    # G1: the target pick fails in execution: a new graph on the same configuration
+    ("pick", "red", "left", EXEC_FAILED),
+    # G2: the target fails again; b2 has no IK with the left arm, so the right arm takes it to storage
+    ("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN), ("pick", "b2", "left", NO_IK),
+    ("pick", "b2", "right", OK), ("place", "b2", "right", OK),
+    # G3: the target is free
+    ("pick", "red", "left", OK), ("place", "red", "left", OK),
+]
+
+
+def _growth_run(**kwargs: object):  # type: ignore[no-untyped-def]
+    scene = TableScene("red", _terms("b1", "b2", "b3"))
+    executor = ScriptedExecutor(scene, GROWTH_SCRIPT)
+    result = run_plan(clutter_domain(), scene, executor, depth_limit=10, **kwargs)  # type: ignore[arg-type]
+    assert executor.script == []  # every scripted task was sent, in order
+    return result
+
+
+def test_the_network_grows_through_every_kind_of_transition() -> None:
+    result = _growth_run()
+    assert result.status is PlanStatus.SOLVED and result.solved
+    assert result.depth == 4
+    assert result.network.transitions == [Transition(0, 1, R.FAILURE_TERMINAL), Transition(1, 2, R.EXECUTION_FAILURE),
+                                          Transition(2, 3, R.FAILURE_TERMINAL)]
+    assert [g.status for g in result.network.graphs] == [GraphStatus.FAILED, GraphStatus.ABANDONED,
+                                                         GraphStatus.FAILED, GraphStatus.SOLVED]
+    assert [g.label for g in result.network.graphs] == ["INIT#0", "INIT#1", "INIT#2", "INIT#3"]
+    assert result.network.graphs[2].excluded == {("pick_target_left", "red"), ("pick_target_right", "red"),
+                                                 ("pick_other_left", "b2")}
+    assert result.moved == (MovedObject("b1", (L, Rt), 0), MovedObject("b2", (Rt,), 2), MovedObject("red", (L,), 3))
+    assert [m.object_id for m in result.rearranged] == ["b1", "b2"]
+    counts = result.counts
+    assert (counts.graphs, counts.tasks_sent, counts.states_chosen) == (4, 13, 13)
+    assert counts.motion_attempts == 11  # NO_IK answers carry no motion attempt
+    assert counts.motion_solved == 8 and counts.executions == 8  # the failed execution was planned
+    # G0: 2 target + 3×2 other picks, then hand_over, store; G1: 2 + 2×2; G2: 6, then store;
+    # G3: 2 + 1×2, then place_target_left
+    assert counts.candidates_evaluated == 10 + 6 + 7 + 5
+    assert counts.execution_s == pytest.approx(2.0)
+
+
+def test_the_blockers_strategy_moves_the_reported_object_first() -> None:
+    # Under ``paper`` the target is tried first and the object nearest to it (b1) goes; under
+    # ``blockers`` the reported blocker b3 goes first, before the target is even tried.
+    target_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN)]
+    target_ok = [("pick", "red", "left", OK), ("place", "red", "left", OK)]
+    for strategy, script, moved in (("paper", [*target_fails, *_store_left("b1"), *target_ok], "b1"),
+                                    ("blockers", [*_store_left("b3"), *target_ok], "b3")):
+        scene = BlockingScene("red", _terms("b1", "b2", "b3"), blockers=["b3"])
+        executor = ScriptedExecutor(scene, script)
+        result = run_plan(clutter_domain(), scene, executor, strategy=strategy)
+        assert result.solved and [m.object_id for m in result.rearranged] == [moved]
+        assert executor.script == []
+
+
+def test_two_idle_graphs_in_a_row_stop_with_no_feasible_state() -> None:
+    every_pick_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
+                        ("pick", "b1", "left", NO_IK), ("pick", "b1", "right", NO_PLAN)]
+    scene = TableScene("red", _terms("b1"))
+    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, every_pick_fails * 2))
+    assert result.status is PlanStatus.NO_FEASIBLE_STATE
+    assert result.depth == 2 and result.network.transitions == [Transition(0, 1, R.NO_CANDIDATES)]
+    assert result.moved == () and "INIT#1" in result.message
+
+
+def test_a_graph_that_made_progress_earns_another_try() -> None:
+    every_pick_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
+                        ("pick", "b1", "left", NO_PLAN), ("pick", "b1", "right", NO_PLAN)]
+    script = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
+              ("pick", "b1", "left", OK), ("handover", "b1", "left", NO_PLAN),  # stuck holding b1
+              *every_pick_fails, *every_pick_fails]
+    scene = TableScene("red", _terms("b1"))
+    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script))
+    assert result.status is PlanStatus.NO_FEASIBLE_STATE and result.depth == 3
+    assert [t.reason for t in result.network.transitions] == [R.NO_CANDIDATES, R.NO_CANDIDATES]
+    assert result.network.graphs[0].progress and not result.network.graphs[1].progress
+
+
+def test_the_depth_limit_stops_the_network() -> None:
+    target_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN)]
+    script = [*target_fails, *_store_left("b1"), *target_fails, *_store_left("b2")]
+    scene = TableScene("red", _terms("b1", "b2", "b3"))
+    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script), depth_limit=2)
+    assert result.status is PlanStatus.DEPTH_LIMIT and result.depth == 2
+    assert [m.object_id for m in result.moved] == ["b1", "b2"]
+    assert result.network.transitions == [Transition(0, 1, R.FAILURE_TERMINAL)]
+
+
+def test_an_unreachable_target_ends_before_the_first_graph() -> None:
+    scene = TableScene("red", _terms("b1"), unreachable=[("red", L), ("red", Rt)])
+    executor = ScriptedExecutor(scene, [])
+    result = run_plan(clutter_domain(), scene, executor)
+    assert result.status is PlanStatus.TARGET_UNREACHABLE
+    assert result.depth == 0 and executor.sent == [] and result.counts.graphs == 0
+    assert result.message == "target 'red' is out of reach of left, right"
+
+
+def test_a_target_reachable_by_one_arm_is_tried_with_that_arm_only() -> None:
+    scene = TableScene("red", _terms("b1"), unreachable=[("red", L)])
+    # The goal area is the left arm's: the right arm hands the target over before it is placed.
+    script: list[Step] = [("pick", "red", "right", OK), ("handover", "red", "right", OK), ("place", "red", "left", OK)]
+    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script))
+    assert result.solved and result.moved == (MovedObject("red", (Rt, L), 0),)
+
+
+def test_cancellation_between_tasks_keeps_the_partial_result() -> None:
+    scene = TableScene("red", _terms("b1"))
+    executor = ScriptedExecutor(scene, [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
+                                        ("pick", "b1", "left", OK)])
+    result = run_plan(clutter_domain(), scene, executor, cancel=lambda: len(executor.sent) >= 3)
+    assert result.status is PlanStatus.INTERRUPTED
+    assert result.moved == (MovedObject("b1", (L,), 0),) and len(executor.sent) == 3
+    assert result.network.graphs[0].status is GraphStatus.ABANDONED
+
+
+def test_ctrl_c_in_the_executor_ends_the_run_as_interrupted() -> None:
+    scene = TableScene("red", _terms("b1"))
+    executor = ScriptedExecutor(scene, [("pick", "red", "left", NO_PLAN)], interrupt_at=1)
+    seen: list[str] = []
+    result = run_plan(clutter_domain(), scene, executor, observer=lambda e: seen.append(type(e).__name__))
+    assert result.status is PlanStatus.INTERRUPTED and result.depth == 1
+    assert seen[-2:] == ["GraphEnded", "PlanFinished"]
+    assert result.network.graphs[0].status is GraphStatus.ABANDONED
+
+
+class SlowReachScene(TableScene):
+    """Reachability that takes as long as inverse kinematics would."""
+
+    def reachable(self, object_id: str, arm: Arm) -> bool:
+        time.sleep(0.005)
+        return super().reachable(object_id, arm)
+
+
+def test_task_planning_time_excludes_the_executor_the_observer_and_the_scene() -> None:
+    scene = SlowReachScene("red", _terms("b1"))
+    executor = ScriptedExecutor(scene, [("pick", "red", "left", OK), ("place", "red", "left", OK)], sleep_s=0.05)
+    start = time.perf_counter()
+    result = run_plan(clutter_domain(), scene, executor, observer=lambda e: time.sleep(0.01))
+    wall = time.perf_counter() - start
+    assert result.solved and wall >= 0.1
+    # 2 arms for the target up front, then 2 target picks and 2 other picks: 6 slow answers
+    assert result.counts.scene_query_s >= 6 * 0.005
+    assert 0 < result.task_planning_s < 0.02
+
+
+def test_an_unknown_strategy_is_refused() -> None:
+    scene = TableScene("red", _terms("b1"))
+    with pytest.raises(ValueError, match="unknown selection strategy"):
+        run_plan(clutter_domain(), scene, ScriptedExecutor(scene, []), strategy="nope")
+
+
+def test_the_loop_follows_another_domain_with_logical_steps() -> None:
+    # domains/pick-place.yaml (the paper's Fig. 2): two action-less entry hyper-arcs, then one arm
+    # picks ``any`` object and ``when`` conditions split target from obstacle.
+    domain = load_domain(str(Path(__file__).resolve().parents[2] / "domains" / "pick-place.yaml")).domain
+    scene = TableScene("red", _terms("b1", "b2"))
+    script: list[Step] = [("pick", "red", "right", NO_PLAN), ("pick", "b1", "right", OK),
+                          ("place", "b1", "right", OK), ("pick", "red", "right", OK), ("place", "red", "right", OK)]
+    executor = ScriptedExecutor(scene, script)
+    events: list[object] = []
+    result = run_plan(domain, scene, executor, observer=events.append)
+    assert result.solved and executor.script == [] and result.depth == 2
+    assert result.moved == (MovedObject("b1", (Rt,), 0), MovedObject("red", (Rt,), 1))
+    chosen = [e.candidate.hyper_arc for e in events if isinstance(e, StateChosen)]
+    assert chosen[:4] == ["observe_graspable", "observe_gripper_empty", "pick_object", "pick_object"]
+    assert chosen[4:] == ["place_object", "observe_graspable", "observe_gripper_empty", "pick_object", "place_target"]
+    assert result.network.graphs[1].achieved_nodes() == (
+        "graspable", "gripper_empty", "object_picked", "target_placed", "CURRENT_CONFIGURATION#1")

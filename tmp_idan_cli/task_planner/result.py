@@ -1,0 +1,90 @@
+"""Task planner: the typed outcome of a planning run (status, network, moved objects, counts)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+from typing import Any
+
+from tmp_idan_cli.andor.network import GraphNetwork
+from tmp_idan_cli.schema.domain import Arm
+
+
+class PlanStatus(str, Enum):
+    SOLVED = "solved"  # a graph reached the success terminal
+    DEPTH_LIMIT = "depth_limit"  # the network reached ``limits.depth`` graphs unsolved
+    TARGET_UNREACHABLE = "target_unreachable"  # no arm could reach the target even on a clear table
+    NO_FEASIBLE_STATE = "no_feasible_state"  # two graphs in a row on one configuration had no candidate left
+    INTERRUPTED = "interrupted"  # cancelled (Ctrl-C); the result holds what was done so far
+
+
+@dataclass(frozen=True)
+class MovedObject:
+    """An object moved in one graph and the arms that moved it, in order of first use."""
+
+    object_id: str
+    arms: tuple[Arm, ...]
+    graph: int
+
+    def to_json(self) -> dict[str, Any]:
+        return {"object": self.object_id, "arms": [a.value for a in self.arms], "graph": self.graph}
+
+
+@dataclass(frozen=True)
+class PlanCounts:
+    graphs: int = 0
+    candidates_evaluated: int = 0  # candidates returned by NextFeasibleStates, summed over calls
+    states_chosen: int = 0
+    tasks_sent: int = 0
+    motion_attempts: int = 0  # motion-planner queries, summed from the acknowledgements
+    motion_solved: int = 0
+    executions: int = 0  # trajectories executed, summed from the acknowledgements
+    motion_planning_s: float = 0.0
+    execution_s: float = 0.0
+    scene_query_s: float = 0.0  # answering the engine's knowledge-base queries (reachability runs IK)
+
+    def to_json(self) -> dict[str, Any]:
+        return dict(self.__dict__)
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """What a run of Algorithm 1 produced; ``task_planning_s`` is engine time only.
+
+    Engine time excludes the executor's calls (motion planning, execution), the observer's, and the
+    time the scene takes to answer queries (``counts.scene_query_s``), so it is the paper's "task
+    planning time": building graphs, evaluating conditions and costs, choosing states.
+    """
+
+    status: PlanStatus
+    network: GraphNetwork
+    moved: tuple[MovedObject, ...]
+    counts: PlanCounts
+    task_planning_s: float
+    target: str
+    message: str = ""
+
+    @property
+    def solved(self) -> bool:
+        return self.status is PlanStatus.SOLVED
+
+    @property
+    def depth(self) -> int:
+        return self.network.depth
+
+    @property
+    def rearranged(self) -> tuple[MovedObject, ...]:
+        """The moved objects other than the target: the re-arrangements the clutter required."""
+        return tuple(m for m in self.moved if m.object_id != self.target)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "status": self.status.value,
+            "message": self.message,
+            "target": self.target,
+            "depth": self.depth,
+            "moved": [m.to_json() for m in self.moved],
+            "counts": self.counts.to_json(),
+            "task_planning_s": self.task_planning_s,
+            "network": self.network.to_json(),
+        }

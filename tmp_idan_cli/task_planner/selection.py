@@ -1,0 +1,64 @@
+"""Task planner: the registry of object-selection strategies NextOptimalState can follow.
+
+A strategy ranks candidates; the best-ranked is chosen, ties going to declaration order then object
+id.  ``paper`` uses the domain's costs alone (the paper's cost function).  ``blockers`` puts first
+the candidates whose object the geometric side reports as obstructing the target, then falls back
+on the domain's costs — the object-selection heuristic the paper names as future work.  The report
+comes from the optional ``BlockerSource`` protocol (``protocol.py``), so a ``SceneView`` or
+``TaskExecutor`` need not implement it; without a source, ``blockers`` behaves as ``paper``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+from tmp_idan_cli.task_planner.protocol import ObjectChoiceHint
+
+# Ranks one hyper-arc's candidates: (objects, costs) → one sort key per candidate.  ``None`` means
+# "the costs themselves", which spares building a list per hyper-arc in the common case.
+Rank = Callable[[Sequence["str | None"], Sequence[float]], Sequence[Any]]
+
+
+@dataclass(frozen=True)
+class SelectionStrategy:
+    name: str
+    description: str
+    uses_hint: bool  # whether the loop should ask a BlockerSource before each choice
+    make_rank: Callable[[ObjectChoiceHint], Rank | None]
+
+
+def _by_cost(hint: ObjectChoiceHint) -> Rank | None:
+    return None
+
+
+def _blockers_first(hint: ObjectChoiceHint) -> Rank | None:
+    if not hint.preferred:
+        return None
+    preferred = frozenset(hint.preferred)
+    return lambda objects, costs: [(o not in preferred, c) for o, c in zip(objects, costs)]
+
+
+STRATEGIES: dict[str, SelectionStrategy] = {
+    "paper": SelectionStrategy("paper", "the domain's costs (the paper's cost function)", False, _by_cost),
+    "blockers": SelectionStrategy(
+        "blockers", "objects obstructing the target first, then the domain's costs", True, _blockers_first
+    ),
+}
+
+
+def get_strategy(name: str) -> SelectionStrategy:
+    try:
+        return STRATEGIES[name]
+    except KeyError:
+        known = ", ".join(sorted(STRATEGIES))
+        raise ValueError(f"unknown selection strategy {name!r} (known: {known})") from None
+
+
+def choice_hint(*sources: object) -> ObjectChoiceHint:
+    """Ask the first source that implements ``BlockerSource``; none → an empty hint."""
+    for source in sources:
+        blockers = getattr(source, "blockers", None)  # cheaper than isinstance on a Protocol
+        if callable(blockers):
+            return ObjectChoiceHint(preferred=tuple(blockers()))
+    return ObjectChoiceHint()
