@@ -34,6 +34,10 @@ def _store_left(obj: str) -> list[Step]:
     return [("pick", obj, "left", OK), ("handover", obj, "left", OK), ("place", obj, "right", OK)]
 
 
+def _store_right(obj: str) -> list[Step]:
+    return [("pick", obj, "right", OK), ("place", obj, "right", OK)]
+
+
 GROWTH_SCRIPT: list[Step] = [
     # G0: the target fails with both arms, b1 is picked left, handed over and stored
     ("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_IK), *_store_left("b1"),
@@ -102,17 +106,34 @@ def test_two_idle_graphs_in_a_row_stop_with_no_feasible_state() -> None:
     assert result.moved == () and "INIT#1" in result.message
 
 
-def test_a_graph_that_made_progress_earns_another_try() -> None:
-    every_pick_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
-                        ("pick", "b1", "left", NO_PLAN), ("pick", "b1", "right", NO_PLAN)]
+def test_a_graph_that_made_progress_earns_another_try_without_its_dead_end() -> None:
+    # G0 picks b1 with the left arm and then cannot hand it over: that first choice is a dead end,
+    # so G1 and G2 (same configuration) do not try it again; they try everything else and stop.
+    other_picks_fail = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
+                        ("pick", "b1", "right", NO_PLAN)]
     script = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
               ("pick", "b1", "left", OK), ("handover", "b1", "left", NO_PLAN),  # stuck holding b1
-              *every_pick_fails, *every_pick_fails]
+              *other_picks_fail, *other_picks_fail]
     scene = TableScene("red", _terms("b1"))
-    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script))
+    executor = ScriptedExecutor(scene, script)
+    result = run_plan(clutter_domain(), scene, executor)
     assert result.status is PlanStatus.NO_FEASIBLE_STATE and result.depth == 3
     assert [t.reason for t in result.network.transitions] == [R.NO_CANDIDATES, R.NO_CANDIDATES]
     assert result.network.graphs[0].progress and not result.network.graphs[1].progress
+    assert ("pick_other_left", "b1") in result.network.graphs[2].excluded
+    assert len(executor.sent) == len(script)
+
+
+def test_a_dead_end_is_forgotten_once_a_graph_reaches_a_terminal() -> None:
+    target_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN)]
+    script = [*target_fails, ("pick", "b1", "left", OK), ("handover", "b1", "left", NO_PLAN),  # dead end
+              *target_fails, *_store_right("b1"),  # G1: b1-left excluded, b1 stored by the right arm
+              ("pick", "red", "left", OK), ("place", "red", "left", OK)]  # G2: a new configuration
+    scene = TableScene("red", _terms("b1", "b2"))
+    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script))
+    assert result.solved and result.depth == 3
+    assert ("pick_other_left", "b1") in result.network.graphs[1].excluded
+    assert result.network.graphs[2].excluded == set()
 
 
 def test_the_depth_limit_stops_the_network() -> None:

@@ -11,6 +11,8 @@ actions all come from the compiled ``AndOrGraph``; nothing here knows about clut
       no candidate left    → grow (no_candidates), unless this graph and the previous one both
                             made no progress on one configuration: NO_FEASIBLE_STATE
       execution_failed     → grow on the current configuration (execution_failure)
+      dead end             → a graph that made progress and then ran out of candidates excludes
+                            its first choice from the following graphs until one reaches a terminal
       depth limit          → DEPTH_LIMIT;  cancellation / Ctrl-C → INTERRUPTED
 
 A graph "made progress" once any task in it succeeded (the robot changed the configuration); a
@@ -94,6 +96,9 @@ class _Run:
         self.cancel = cancel or (lambda: False)
         self.network = GraphNetwork(graph, depth_limit)
         self.state = RunState(observer)
+        # (hyper-arc, object) → the candidate that led a graph into a dead end; see _remember_dead_end
+        self.dead_ends: dict[tuple[str, str | None], Candidate] = {}
+        self.first_choice: Candidate | None = None  # the current graph's first successful choice
 
     def run(self) -> PlanResult:
         state = self.state
@@ -140,8 +145,12 @@ class _Run:
                 return PlanStatus.DEPTH_LIMIT, f"depth limit {limit} reached with the target not retrieved"
             g = self.network.grow(reason)
             self.state.emit(ev.GraphGrown(g.index, g.label, reason))
+            for key, candidate in self.dead_ends.items():
+                g.exclude(*key)
+                self.state.emit(ev.CandidateExcluded(g.index, candidate, "dead_end"))
             outcome = self._follow(g)
             reason = _REASON.get(outcome)
+            self._remember_dead_end(g, outcome)
             self.state.emit(ev.GraphEnded(g.index, g.status, g.terminal, reason, g.achieved_nodes()))
             if outcome is _Outcome.SOLVED:
                 return PlanStatus.SOLVED, f"target {target!r} retrieved at depth {self.network.depth}"
@@ -154,7 +163,19 @@ class _Run:
                 return PlanStatus.NO_FEASIBLE_STATE, f"no feasible state left on configuration {g.label}"
             previous_idle = idle
 
+    def _remember_dead_end(self, g: AugmentedGraph, outcome: _Outcome) -> None:
+        """A graph that made progress and then ran out of candidates was led astray by its first
+        choice; that choice stays excluded until a graph reaches a terminal (the configuration
+        really changed).  Without this, a skill that puts the object back would send every new
+        graph down the same dead end until the depth limit."""
+        if outcome in (_Outcome.FAILURE_TERMINAL, _Outcome.SOLVED):
+            self.dead_ends.clear()
+        elif outcome is _Outcome.NO_CANDIDATES and g.progress and self.first_choice is not None:
+            first = self.first_choice
+            self.dead_ends[(first.hyper_arc, first.object_id)] = first
+
     def _follow(self, g: AugmentedGraph) -> _Outcome:
+        self.first_choice = None
         candidates = self._feasible(g)
         while True:
             hint = choice_hint(self.scene, self.executor) if self.strategy.uses_hint else ObjectChoiceHint()
@@ -174,6 +195,8 @@ class _Run:
                 g.exclude(chosen.hyper_arc, chosen.object_id)
                 self.state.emit(ev.CandidateExcluded(g.index, chosen, status.value))
                 continue  # Algorithm 1: "Go to NextOptimalState" on the same feasible states
+            if self.first_choice is None:
+                self.first_choice = chosen
             arc = self.graph.arc(chosen.hyper_arc)
             kind = g.achieve(arc.index, chosen.object_id if arc.binds else None)
             if kind is Terminal.SUCCESS:
