@@ -22,6 +22,7 @@ class FinalScene:
     on_table: tuple[str, ...]
     fallen: tuple[str, ...]  # off the table, not in storage or the goal area
     held: tuple[str, ...] = ()
+    positions: dict[str, tuple[float, float, float]] = field(default_factory=dict)  # base frame, metres
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -30,6 +31,7 @@ class FinalScene:
             "on_table": list(self.on_table),
             "fallen": list(self.fallen),
             "held": list(self.held),
+            "positions": {k: [round(v, 4) for v in xyz] for k, xyz in sorted(self.positions.items())},
         }
 
 
@@ -75,6 +77,8 @@ class RunReport:
             "rearranged": self.rearranged,
             "moved": [m.to_json() for m in r.moved],
             "task_planning_s": r.task_planning_s,
+            "task_planning_per_graph_s": r.task_planning_s / r.depth if r.depth else 0.0,
+            "scene_query_s": c.scene_query_s,
             "motion_planning_s": c.motion_planning_s,
             "motion_planning_attempts": c.motion_attempts,
             "motion_plans_solved": c.motion_solved,
@@ -106,6 +110,8 @@ def render_summary(console: Any, report: RunReport) -> None:
         ("network depth d", str(r.depth)),
         ("objects re-arranged", str(len(report.rearranged))),
         ("task planning (s)", f"{r.task_planning_s:.4f}"),
+        ("  per graph (ms)", f"{1000 * r.task_planning_s / r.depth:.3f}" if r.depth else "-"),
+        ("knowledge-base queries (s)", f"{c.scene_query_s:.3f}"),
         ("motion planning (s)", f"{c.motion_planning_s:.3f}"),
         ("motion-planning attempts", str(c.motion_attempts)),
         ("motion executions", str(c.executions)),
