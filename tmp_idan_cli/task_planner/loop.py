@@ -151,7 +151,7 @@ class _Run:
             outcome = self._follow(g)
             reason = _REASON.get(outcome)
             self._remember_dead_end(g, outcome)
-            self.state.emit(ev.GraphEnded(g.index, g.status, g.terminal, reason, g.achieved_nodes()))
+            self.state.emit(lambda: ev.GraphEnded(g.index, g.status, g.terminal, reason, g.achieved_nodes()))
             if outcome is _Outcome.SOLVED:
                 return PlanStatus.SOLVED, f"target {target!r} retrieved at depth {self.network.depth}"
             if outcome is _Outcome.INTERRUPTED:
@@ -209,7 +209,7 @@ class _Run:
         feasible = next_feasible_states(g, self.scene, self.state.scene_timer)
         self.state.count_candidates(len(feasible))
         if self.state.observing:  # materializing every candidate is worth it only to report them
-            self.state.emit(ev.FeasibleStates(g.index, feasible.candidates()))
+            self.state.emit(lambda: ev.FeasibleStates(g.index, feasible.candidates()))
         return feasible
 
     def _execute(self, g: AugmentedGraph, chosen: Candidate) -> AckStatus | None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 from contextlib import contextmanager
-from typing import Iterator
+from typing import Callable, Iterator
 
 from tmp_idan_cli.andor.graph import AndOrGraph
 from tmp_idan_cli.andor.network import GraphNetwork
@@ -54,10 +54,12 @@ class RunState:
     def observing(self) -> bool:
         return self._observer is not None
 
-    def emit(self, event: ev.PlanEvent) -> None:
+    def emit(self, event: ev.PlanEvent | Callable[[], ev.PlanEvent]) -> None:
+        """Report an event; pass a factory when building it costs time (it is built off the clock:
+        what the trace needs is not task planning)."""
         if self._observer is not None:
             with self.clock.paused():
-                self._observer(event)
+                self._observer(event() if callable(event) else event)
 
     def count_candidates(self, n: int) -> None:
         self._counts["candidates_evaluated"] += n
