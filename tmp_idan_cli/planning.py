@@ -51,6 +51,7 @@ def final_scene(perception, target: str) -> FinalScene:  # type: ignore[no-untyp
         on_table=by(Location.TABLE),
         fallen=by(Location.FALLEN) + by(Location.ELSEWHERE),
         held=by(Location.HELD),
+        positions={o: tuple(obs.position) for o, obs in objects.items()},
     )
 
 
