@@ -109,23 +109,28 @@ def _finish(report: Any, as_json: bool, render: bool) -> None:
         exit_with(ExitCode.NOT_SOLVED)
 
 
-def _options(seed: int | None, depth_limit: int | None, selection: str | None, planner: str, gui: bool) -> Any:
+def _run(options: dict[str, Any], *, traced: bool) -> None:
+    """The body of both commands: ``plan`` shows progress and a summary, ``trace`` every event."""
     from tmp_idan_cli.planning import PlanOptions
+    from tmp_idan_cli.trace.progress import LiveProgress
+    from tmp_idan_cli.trace.render import TraceRenderer
 
-    return PlanOptions(seed=seed, depth_limit=depth_limit, selection=selection, planner=planner, gui=gui)
+    scenario_file, as_json = options.pop("scenario_file"), options.pop("as_json")
+    plan_options = PlanOptions(**options)
+    cancel = _Cancel()
+    if traced:
+        observer = None if as_json else TraceRenderer(console())
+        report = _execute(scenario_file, plan_options, observer, cancel)
+        _finish(report, as_json, render=not as_json)
+        return
+    with LiveProgress(_progress_console(), scenario_file, plan_options.depth_limit) as progress:
+        report = _execute(scenario_file, plan_options, progress, cancel)
+    _finish(report, as_json, render=True)
 
 
 @click.command()
 @_run_options
-def plan(
-    scenario_file: str,
-    seed: int | None,
-    depth_limit: int | None,
-    selection: str | None,
-    planner: str,
-    gui: bool,
-    as_json: bool,
-) -> None:
+def plan(**options: Any) -> None:
     """Retrieve the scenario's target with the simulated Baxter.
 
     Grows the AND/OR graph network online (the paper's Algorithm 1): each graph picks the next
@@ -138,27 +143,12 @@ def plan(
     Example:
       tmp-idan plan scenarios/clutter-8.yaml --seed 3
     """
-    from tmp_idan_cli.trace.progress import LiveProgress
-
-    cancel = _Cancel()
-    options = _options(seed, depth_limit, selection, planner, gui)
-    progress_console = _progress_console()
-    with LiveProgress(progress_console, scenario_file, depth_limit) as progress:
-        report = _execute(scenario_file, options, progress, cancel)
-    _finish(report, as_json, render=True)
+    _run(options, traced=False)
 
 
 @click.command()
 @_run_options
-def trace(
-    scenario_file: str,
-    seed: int | None,
-    depth_limit: int | None,
-    selection: str | None,
-    planner: str,
-    gui: bool,
-    as_json: bool,
-) -> None:
+def trace(**options: Any) -> None:
     """Retrieve the target and print every planning event as it happens.
 
     For each augmented graph G_i: its virtual node INIT#i and why it was grown, the feasible
@@ -170,11 +160,4 @@ def trace(
     Example:
       tmp-idan trace scenarios/clutter-4.yaml --depth-limit 5
     """
-    from tmp_idan_cli.trace.render import TraceRenderer
-
-    cancel = _Cancel()
-    options = _options(seed, depth_limit, selection, planner, gui)
-    observer = None if as_json else TraceRenderer(console())
-    report = _execute(scenario_file, options, observer, cancel)
-    _finish(report, as_json, render=not as_json)
-
+    _run(options, traced=True)
