@@ -1,0 +1,63 @@
+"""Grasp candidates and storage slots: pure geometry, no simulator."""
+
+from __future__ import annotations
+
+import math
+
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.tmp_interface.grasps import PRE_GRASP_BACKOFF, TOP_DEPTH, grasp_candidates, top_grasps
+from tmp_idan_cli.tmp_interface.placements import free_slots, gripper_targets, storage_slots
+from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec
+from tmp_idan_cli.world.transforms import axis, compose, invert
+
+CYL = ObjectSpec("c", "cylinder", (0.6, 0.0), radius=0.02, height=0.12)
+CENTER = (0.6, 0.0, -0.04)
+
+
+def test_cylinder_gets_top_grasps_at_several_yaws_and_side_grasps() -> None:
+    grasps = grasp_candidates(CYL, CENTER, 0.0, Arm.LEFT)
+    tops = [g for g in grasps if g.kind == "top"]
+    sides = [g for g in grasps if g.kind == "side"]
+    assert len(tops) >= 4 and len({round(g.heading, 3) for g in tops}) == len(tops)
+    assert sides
+    for g in tops:
+        assert axis(g.pose[1], 2)[2] < -0.999  # approach straight down
+        assert abs(g.pose[0][2] - (CENTER[2] + 0.06 - TOP_DEPTH)) < 1e-9
+    for g in grasps:
+        back = math.dist(g.pre_pose[0], g.pose[0])
+        assert abs(back - PRE_GRASP_BACKOFF) < 1e-9
+        assert abs(g.lift_pose[0][2] - g.pose[0][2] - 0.12) < 1e-9
+
+
+def test_side_grasps_are_horizontal_with_fingers_across() -> None:
+    for g in grasp_candidates(CYL, CENTER, 0.0, Arm.RIGHT):
+        if g.kind == "side":
+            assert abs(axis(g.pose[1], 2)[2]) < 1e-9
+            assert abs(axis(g.pose[1], 1)[2]) < 1e-9
+
+
+def test_a_box_too_wide_for_the_right_gripper_is_only_taken_across_its_narrow_side() -> None:
+    box = ObjectSpec("b", "box", (0.6, 0.0), size=(0.03, 0.05, 0.10), yaw=0.0)
+    left = top_grasps(box, CENTER, 0.0, Arm.LEFT)
+    right = top_grasps(box, CENTER, 0.0, Arm.RIGHT)
+    assert len(left) == 4 and len(right) == 2
+    assert all(abs(math.sin(g.heading)) < 1e-9 for g in right)  # fingers close along the 3 cm side
+
+
+def test_storage_slots_are_deterministic_and_skip_occupied_ones() -> None:
+    region = RegionSpec((0.55, -0.58), (0.24, 0.20), -0.10)
+    slots = storage_slots(region)
+    assert slots == storage_slots(region) and len(slots) >= 4
+    assert all(region.contains(x, y) for x, y in slots)
+    free = free_slots(region, [(slots[0][0], slots[0][1], 0.02)], 0.02)
+    assert free == slots[1:]  # the neighbours, one pitch away, stay free for a 2 cm cylinder
+
+
+def test_gripper_targets_put_the_object_where_asked() -> None:
+    grip_to_object = ((0.0, 0.0, 0.035), (1.0, 0.0, 0.0, 0.0))
+    target = ((0.5, -0.55, -0.036), (0.0, 0.0, 0.0, 1.0))
+    for grip, pre in gripper_targets(target, grip_to_object):
+        placed = compose(grip, grip_to_object)
+        assert math.dist(placed[0], target[0]) < 1e-9
+        assert abs(pre[0][2] - grip[0][2] - 0.10) < 1e-9
+        assert math.dist(compose(invert(grip), grip)[0], (0, 0, 0)) < 1e-9

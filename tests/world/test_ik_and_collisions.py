@@ -1,0 +1,92 @@
+"""IK accuracy and the planning copy's collision model, on the real Baxter."""
+
+from __future__ import annotations
+
+import math
+
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.world import baxter_model as bm
+from tmp_idan_cli.world.ik import forward, solve_ik
+from tmp_idan_cli.world.transforms import quat_from_axes
+
+DOWN = quat_from_axes((1, 0, 0), (0, -1, 0), (0, 0, -1))  # gripper +z (approach) pointing down
+
+
+def test_ik_reaches_a_table_point_within_5_mm(world) -> None:  # type: ignore[no-untyped-def]
+    target = (0.62, 0.05, -0.02)
+    for arm in Arm:
+        q = solve_ik(world, arm, (target, DOWN), bm.home(arm))
+        assert q is not None
+        pos, _ = forward(world, arm, q)
+        assert math.dist(pos, target) < 0.005
+        lower, upper = world.arm_limits(arm)
+        assert all(lo <= v <= hi for v, lo, hi in zip(q, lower, upper))
+
+
+def test_ik_leaves_the_world_unchanged(world) -> None:  # type: ignore[no-untyped-def]
+    before = world.arm_config(Arm.LEFT)
+    solve_ik(world, Arm.LEFT, ((0.7, 0.1, 0.0), DOWN))
+    assert world.arm_config(Arm.LEFT) == before
+
+
+def test_ik_refuses_an_unreachable_point(world) -> None:  # type: ignore[no-untyped-def]
+    assert solve_ik(world, Arm.LEFT, ((1.6, 0.0, 0.0), DOWN)) is None
+
+
+def test_home_is_collision_free(world) -> None:  # type: ignore[no-untyped-def]
+    for arm in Arm:
+        assert world.is_valid(arm, bm.home(arm))
+
+
+def test_gripper_inside_the_table_is_a_collision(world) -> None:  # type: ignore[no-untyped-def]
+    q = solve_ik(world, Arm.LEFT, ((0.55, 0.30, -0.16), DOWN), bm.HOME_LEFT)
+    assert q is not None
+    assert not world.is_valid(Arm.LEFT, q)
+    contacts = world.contacts_at(Arm.LEFT, q)
+    assert any(world.bodies.table in (c[1], c[2]) for c in contacts)
+
+
+def test_hand_through_an_object_is_reported(world) -> None:  # type: ignore[no-untyped-def]
+    x, y, _ = world.object_pose("red")[0]
+    q = solve_ik(world, Arm.LEFT, ((x, y, -0.06), DOWN), bm.HOME_LEFT)
+    assert q is not None
+    with world.saved():
+        assert world.is_valid(Arm.LEFT, q)  # open fingers straddle the cylinder
+        world.set_fingers(Arm.LEFT, (0.0, 0.0))  # closed fingers go through it
+        assert world.colliding_objects(Arm.LEFT, q) == {"red"}
+        assert not world.is_valid(Arm.LEFT, q)
+        assert world.is_valid(Arm.LEFT, q, world.object_bodies(["red"]))
+
+
+def test_a_carried_object_collides_with_the_table(world) -> None:  # type: ignore[no-untyped-def]
+    with world.saved():
+        x, y, z = world.object_pose("red")[0]
+        q = solve_ik(world, Arm.LEFT, ((x, y, z + 0.035), DOWN), bm.HOME_LEFT)
+        assert q is not None
+        world.set_arm(Arm.LEFT, q)
+        world.attach(Arm.LEFT, "red")
+        low = solve_ik(world, Arm.LEFT, ((x, y, z + 0.0), DOWN), q)
+        assert low is not None
+        assert not world.is_valid(Arm.LEFT, low)  # the carried cylinder is pushed into the table
+        assert world.is_valid(Arm.LEFT, solve_ik(world, Arm.LEFT, ((x, y, z + 0.15), DOWN), q))
+    assert world.held == {}
+    assert math.dist(world.object_pose("red")[0], (x, y, z)) < 1e-9
+
+
+def test_saved_restores_joints_and_poses(world) -> None:  # type: ignore[no-untyped-def]
+    q0 = world.arm_config(Arm.RIGHT)
+    pose0 = world.object_pose("g1")
+    with world.saved():
+        world.set_arm(Arm.RIGHT, [0.0] * 7)
+        world.set_object_pose("g1", ((0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0)))
+    assert world.arm_config(Arm.RIGHT) == q0
+    assert world.object_pose("g1") == pose0
+
+
+def test_arm_space_implements_the_motion_protocol(world) -> None:  # type: ignore[no-untyped-def]
+    from tmp_idan_cli.motion.protocol import ConfigurationSpace, dimension
+
+    space = world.space(Arm.LEFT)
+    assert isinstance(space, ConfigurationSpace)
+    assert dimension(space) == 7
+    assert space.is_valid(bm.HOME_LEFT)

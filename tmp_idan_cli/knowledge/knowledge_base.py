@@ -1,0 +1,113 @@
+"""Knowledge base: what the planner knows (objects, poses, shapes, places, arm states), from perception."""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Callable, Sequence
+
+from tmp_idan_cli.perception.scene_perception import Location, Observation, ObjectObservation, ScenePerception
+from tmp_idan_cli.schema.domain import Arm, CostTerm
+
+if TYPE_CHECKING:
+    from tmp_idan_cli.world.planning_world import PlanningWorld
+
+ReachTest = Callable[[ObjectObservation, Arm], bool]
+
+BASE_ORIGIN = (0.0, 0.0)
+
+
+class KnowledgeBase:
+    """Implements the engine's ``SceneView``; refreshed from perception after every action.
+
+    ``reach_test`` (supplied by the TMP interface, which knows grasps and IK) answers whether an arm
+    could grasp an object with nothing in the way; answers are cached per object pose.
+    """
+
+    def __init__(self, perception: ScenePerception, target: str, reach_test: ReachTest | None = None):
+        self.perception = perception
+        self._target = target
+        self._order = [o.id for o in perception.scene.objects]
+        self.reach_test = reach_test
+        self._reach_cache: dict[tuple[str, Arm, tuple[float, ...]], bool] = {}
+        self.observation: Observation = perception.observe()
+
+    # ----- refresh ---------------------------------------------------------------------------------
+    def refresh(self) -> Observation:
+        self.observation = self.perception.observe()
+        return self.observation
+
+    def sync(self, world: PlanningWorld) -> None:
+        """Make the planning copy match what is known: arms, object poses, what each gripper holds."""
+        obs = self.observation
+        for arm, a in obs.arms.items():
+            world.set_arm(arm, a.joints)
+            world.set_fingers(arm, a.fingers)
+        world.sync_objects({oid: (o.position, o.orientation) for oid, o in obs.objects.items()})
+        # Detach before attaching: after a handover the giver's release must not undo the taker's hold.
+        for arm, a in obs.arms.items():
+            if a.holding is None:
+                world.detach(arm)
+        for arm, a in obs.arms.items():
+            if a.holding is not None:
+                # Re-attach at the perceived transform every time: the object may have slipped.
+                world.attach(arm, a.holding)
+
+    # ----- facts ---------------------------------------------------------------------------------
+    def obj(self, object_id: str) -> ObjectObservation:
+        return self.observation.objects[object_id]
+
+    def location(self, object_id: str) -> Location:
+        return self.obj(object_id).location
+
+    def held_by(self, arm: Arm) -> str | None:
+        return self.observation.arms[arm].holding
+
+    def arm_joints(self, arm: Arm) -> tuple[float, ...]:
+        return self.observation.arms[arm].joints
+
+    def gripper_position(self, arm: Arm) -> tuple[float, float, float]:
+        return self.observation.arms[arm].gripper_position
+
+    def objects_in(self, where: Location) -> list[ObjectObservation]:
+        return [self.obj(o) for o in self._order if self.obj(o).location is where]
+
+    # ----- SceneView -----------------------------------------------------------------------------
+    @property
+    def target(self) -> str:
+        return self._target
+
+    def movable_objects(self) -> Sequence[str]:
+        return [o for o in self._order if self.obj(o).location is Location.TABLE]
+
+    def cost_term(self, term: CostTerm, object_id: str) -> float:
+        o = self.obj(object_id)
+        x, y, z = o.position
+        if term is CostTerm.BASE_DISTANCE:
+            return math.dist((x, y), BASE_ORIGIN)
+        if term is CostTerm.LEFT_GRIPPER_DISTANCE:
+            return math.dist((x, y, z), self.gripper_position(Arm.LEFT))
+        if term is CostTerm.RIGHT_GRIPPER_DISTANCE:
+            return math.dist((x, y, z), self.gripper_position(Arm.RIGHT))
+        if term is CostTerm.SIZE:
+            # A characteristic size: footprint diameter times height (m^2), larger is harder.
+            return 2 * o.spec.footprint_radius * o.spec.full_height
+        if term is CostTerm.TARGET_DISTANCE:
+            t = self.obj(self._target).position
+            return math.dist((x, y), (t[0], t[1]))
+        raise ValueError(f"unknown cost term {term!r}")
+
+    def reachable(self, object_id: str, arm: Arm) -> bool:
+        if self.reach_test is None:
+            return True
+        o = self.obj(object_id)
+        key = (object_id, arm, tuple(round(v, 3) for v in (*o.position, o.yaw)))
+        if key not in self._reach_cache:
+            self._reach_cache[key] = self.reach_test(o, arm)
+        return self._reach_cache[key]
+
+    # ----- ColumnSceneView: the same answers for many objects at once ---------------------------------
+    def cost_column(self, term: CostTerm, object_ids: Sequence[str]) -> Sequence[float]:
+        return [self.cost_term(term, o) for o in object_ids]
+
+    def reachable_column(self, object_ids: Sequence[str], arm: Arm) -> Sequence[bool]:
+        return [self.reachable(o, arm) for o in object_ids]

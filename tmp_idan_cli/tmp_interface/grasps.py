@@ -1,0 +1,140 @@
+"""TMP interface: grasp candidates (top-down at several yaws, and from the side) for cylinders and boxes."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.world.specs import ObjectSpec
+from tmp_idan_cli.world.transforms import Pose, Vec3, axis, quat_from_axes
+
+# Tip-to-tip opening measured on the URDF's fingers; an object must fit with some slack either side.
+GRIPPER_OPENING = {Arm.LEFT: 0.0577, Arm.RIGHT: 0.0462}
+FIT_SLACK = 0.002
+PAD_HALF_LENGTH = 0.021  # the paddle tips' half-extent across the approach
+PAD_CENTER_BACK = 0.015  # the pads' centre lies this far behind the gripper frame along the approach
+TOP_DEPTH = 0.02  # the gripper frame sits this far below an object's top in a top-down grasp
+PAD_BEYOND_TIP = 0.0035  # the paddle tips reach this far past the gripper frame
+PRE_GRASP_BACKOFF = 0.11  # pre-grasp: back along the approach (the brief's 10-12 cm)
+LIFT_HEIGHT = 0.12
+TOP_YAWS = 6  # finger-axis headings tried for symmetric objects, over half a turn
+SIDE_HEADINGS = (0.0, -math.pi / 6, math.pi / 6)  # approach headings around the shoulder's radial
+
+
+@dataclass(frozen=True)
+class Grasp:
+    kind: Literal["top", "side"]
+    pose: Pose  # the gripper frame at the grasp (its +z is the approach)
+    pre_pose: Pose
+    lift_pose: Pose
+    heading: float  # the finger axis (top) or the approach (side) heading, for the record
+
+    @property
+    def approach(self) -> Vec3:
+        return axis(self.pose[1], 2)
+
+
+def _top_pose(center: Vec3, top_z: float, depth: float, finger_heading: float) -> Pose:
+    fy = (math.cos(finger_heading), math.sin(finger_heading), 0.0)
+    fz = (0.0, 0.0, -1.0)
+    fx = (fy[1] * fz[2] - fy[2] * fz[1], fy[2] * fz[0] - fy[0] * fz[2], fy[0] * fz[1] - fy[1] * fz[0])
+    return (center[0], center[1], top_z - depth), quat_from_axes(fx, fy, fz)
+
+
+def _side_pose(center: Vec3, z: float, approach_heading: float) -> Pose:
+    fz = (math.cos(approach_heading), math.sin(approach_heading), 0.0)
+    fy = (-fz[1], fz[0], 0.0)  # fingers close horizontally, across the approach
+    fx = (fy[1] * fz[2] - fy[2] * fz[1], fy[2] * fz[0] - fy[0] * fz[2], fy[0] * fz[1] - fy[1] * fz[0])
+    # Put the object's axis between the pads, whose centre is a little behind the gripper frame.
+    return (center[0] + fz[0] * PAD_CENTER_BACK, center[1] + fz[1] * PAD_CENTER_BACK, z), quat_from_axes(fx, fy, fz)
+
+
+def _with_pre_and_lift(kind: Literal["top", "side"], pose: Pose, heading: float) -> Grasp:
+    a = axis(pose[1], 2)
+    pre = ((pose[0][0] - a[0] * PRE_GRASP_BACKOFF, pose[0][1] - a[1] * PRE_GRASP_BACKOFF,
+            pose[0][2] - a[2] * PRE_GRASP_BACKOFF), pose[1])
+    lift = ((pose[0][0], pose[0][1], pose[0][2] + LIFT_HEIGHT), pose[1])
+    return Grasp(kind, pose, pre, lift, heading)
+
+
+def widths(spec: ObjectSpec, yaw: float) -> list[tuple[float, float]]:
+    """(finger heading, width across the fingers) pairs the object offers at its current yaw."""
+    if spec.shape == "box" and spec.size:
+        return [(yaw, spec.size[0]), (yaw + math.pi / 2, spec.size[1])]
+    return [(math.pi * k / TOP_YAWS - math.pi / 2, 2 * spec.radius) for k in range(TOP_YAWS)]
+
+
+def fits(arm: Arm, width: float) -> bool:
+    return width <= GRIPPER_OPENING[arm] - 2 * FIT_SLACK
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def top_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm) -> list[Grasp]:
+    height = spec.full_height
+    top_z = center[2] + height / 2
+    depth = top_depth(spec)
+    out = []
+    for heading, width in widths(spec, yaw):
+        if not fits(arm, width):
+            continue
+        for h in (heading, heading + math.pi) if spec.shape == "box" else (heading,):
+            out.append(_with_pre_and_lift("top", _top_pose(center, top_z, depth, _wrap(h)), _wrap(h)))
+    return out
+
+
+def top_depth(spec: ObjectSpec) -> float:
+    return min(TOP_DEPTH, 0.4 * spec.full_height)
+
+
+def below_top_grasp_z(spec: ObjectSpec, center: Vec3, gap: float = 0.006) -> float:
+    """The highest side-grasp height whose pads stay ``gap`` below another hand's top grasp."""
+    top = center[2] + spec.full_height / 2
+    return top - top_depth(spec) - PAD_BEYOND_TIP - gap - PAD_HALF_LENGTH
+
+
+def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_xy: tuple[float, float],
+                height_fraction: float = 0.55, headings: tuple[float, ...] = SIDE_HEADINGS,
+                grasp_z: float | None = None) -> list[Grasp]:
+    """Horizontal approaches from around the shoulder's direction, fingers across the object."""
+    height = spec.full_height
+    base_z = center[2] - height / 2
+    # Pads reach PAD_HALF_LENGTH below the grasp height: keep them clear of the support.
+    z = base_z + max(PAD_HALF_LENGTH + 0.012, height_fraction * height) if grasp_z is None else grasp_z
+    if z - PAD_HALF_LENGTH < base_z - 0.001:
+        return []
+    if z + PAD_HALF_LENGTH > base_z + height + 0.01:
+        return []
+    radial = math.atan2(center[1] - shoulder_xy[1], center[0] - shoulder_xy[0])
+    out = []
+    for d in headings:
+        heading = _wrap(radial + d)
+        if spec.shape == "box" and spec.size:
+            # Fingers must close across a face: the approach runs along one of the box's axes.
+            rel = _wrap(heading - yaw)
+            k = round(rel / (math.pi / 2))
+            if abs(rel - k * math.pi / 2) > 0.3:
+                continue
+            heading = _wrap(yaw + k * math.pi / 2)
+            width = spec.size[1] if k % 2 == 0 else spec.size[0]
+        else:
+            width = 2 * spec.radius
+        if not fits(arm, width):
+            continue
+        out.append(_with_pre_and_lift("side", _side_pose(center, z, heading), heading))
+    return out
+
+
+SHOULDER_XY = {Arm.LEFT: (0.064, 0.259), Arm.RIGHT: (0.064, -0.259)}
+
+
+def grasp_candidates(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, *, side: bool = True) -> list[Grasp]:
+    """Top-down grasps first (they lift straight out of clutter), then side grasps."""
+    out = top_grasps(spec, center, yaw, arm)
+    if side:
+        out += side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm])
+    return out

@@ -1,0 +1,137 @@
+"""TMP interface: the handover skill: the giver brings the object in front, the taker grasps it from the side."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
+from tmp_idan_cli.tmp_interface.grasps import SHOULDER_XY, below_top_grasp_z, side_grasps, top_grasps
+from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge
+from tmp_idan_cli.tmp_interface.pick import LIFTED_MARGIN, GraspPlan
+from tmp_idan_cli.tmp_interface.recovery import put_back, retreat_to_home
+from tmp_idan_cli.world.scene_builder import yaw_of
+from tmp_idan_cli.world.transforms import Pose, axis, compose, quat_mul, yaw_quat
+
+# Where the giver holds the object: in front of the robot, between the arms, above the table's clutter.
+HANDOVER_POSITIONS = ((0.70, 0.0, 0.20), (0.65, 0.03, 0.25), (0.75, -0.03, 0.15))
+# Quarter turns alone map a box onto itself: eighth turns give the taker other faces to grip.
+GIVER_TURNS = (0.0, math.pi / 4, -math.pi / 4, math.pi / 2, -math.pi / 2, 3 * math.pi / 4, -3 * math.pi / 4, math.pi)
+# The taker grips just below the giver's fingers, as high as they allow: a horizontal hand reaches
+# far less when low, and the taker must later set the object down with that hand.
+TAKER_HEADINGS = (math.pi / 4, math.pi / 8, 3 * math.pi / 8)  # the radial is awkward for the wrist
+
+
+@dataclass(frozen=True)
+class HandoverPlan:
+    giver_pose: Pose
+    q_giver: Config
+
+
+def _taker_grasps(tk: MotionToolkit, taker: Arm, oid: str, object_pose: Pose, giver_pose: Pose) -> list[GraspPlan]:
+    """Grasps on the part of the object the giver leaves free: below its top grasp, or the top."""
+    spec = tk.kb.obj(oid).spec
+    start = tk.kb.arm_joints(taker)
+    out = []
+    yaw = yaw_of(object_pose[1])
+    if axis(giver_pose[1], 2)[2] < -0.7:  # the giver holds it from above
+        # Headings are written for the right arm taking; the left arm takes mirrored.
+        sign = 1.0 if taker is Arm.RIGHT else -1.0
+        grasps = side_grasps(spec, object_pose[0], yaw, taker, SHOULDER_XY[taker],
+                             headings=tuple(sign * h for h in TAKER_HEADINGS),
+                             grasp_z=below_top_grasp_z(spec, object_pose[0]))
+    else:  # held from the side (it came by a handover): its top is free
+        grasps = top_grasps(spec, object_pose[0], yaw, taker)
+    for g in grasps:
+        with tk.world.touching_allowed(taker, oid):
+            q = tk.ik(taker, g.pose, start)
+            if q is None or not tk.valid(taker, q):
+                continue
+        q_pre = tk.ik(taker, g.pre_pose, q)
+        if q_pre is None or not tk.valid(taker, q_pre):
+            continue
+        out.append(GraspPlan(g, q, q_pre))
+    return out
+
+
+def _giver_plans(tk: MotionToolkit, giver: Arm, taker: Arm, oid: str) -> list[HandoverPlan]:
+    """Giver poses in front of the robot from which some side grasp by the taker has IK."""
+    g_pos, g_orn = tk.world.gripper_pose(giver)
+    g2o = tk.world.grip_to_object(giver)
+    start = tk.kb.arm_joints(giver)
+    out = []
+    for pos in HANDOVER_POSITIONS:
+        for turn in GIVER_TURNS:
+            pose: Pose = (pos, quat_mul(yaw_quat(turn), g_orn))
+            q = tk.ik(giver, pose, start)
+            if q is None or not tk.valid(giver, q):
+                continue
+            with tk.world.saved():
+                tk.world.set_arm(giver, q)
+                if _taker_grasps(tk, taker, oid, compose(pose, g2o), pose):
+                    out.append(HandoverPlan(pose, q))
+        if out:
+            break
+    return out
+
+
+def handover(tk: MotionToolkit, task: Task) -> Acknowledgement:
+    ep = Episode()
+    giver, oid = task.arm, task.object_id
+    taker = task.to if isinstance(task.to, Arm) else (Arm.RIGHT if giver is Arm.LEFT else Arm.LEFT)
+    tk.refresh()
+    if tk.kb.held_by(giver) != oid:
+        return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {giver.value} arm does not hold {oid}")
+    if tk.kb.held_by(taker) is not None:
+        return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {taker.value} arm is not empty")
+    plans = _giver_plans(tk, giver, taker, oid)
+    if not plans:
+        put_back(tk, ep, giver, oid)
+        return acknowledge(AckStatus.NO_IK, task, ep, f"no handover pose for {oid}")
+    path = None
+    for hp in plans[:2]:
+        path = tk.plan(ep, giver, tk.kb.arm_joints(giver), hp.q_giver, f"carry {oid} to handover")
+        if path is not None:
+            break
+    if path is None:
+        put_back(tk, ep, giver, oid)
+        return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path bringing {oid} to the handover pose")
+    tk.execute(ep, giver, path)
+    tk.refresh()
+    # The taker's grasp comes from the object's perceived pose, not the nominal one.
+    return _take(tk, ep, task, giver, taker, oid)
+
+
+def _take(tk: MotionToolkit, ep: Episode, task: Task, giver: Arm, taker: Arm, oid: str) -> Acknowledgement:
+    sim = tk.sim
+    o = tk.kb.obj(oid)
+    for gp in _taker_grasps(tk, taker, oid, (o.position, o.orientation), tk.world.gripper_pose(giver))[:3]:
+        with tk.world.touching_allowed(taker, oid):
+            approach = tk.line(taker, gp.q_pre, gp.grasp.pre_pose, gp.grasp.pose)
+        if approach is None:
+            continue
+        path = tk.plan(ep, taker, tk.kb.arm_joints(taker), gp.q_pre, f"handover pre-grasp {oid}")
+        if path is None:
+            continue
+        tk.execute(ep, taker, path)
+        tk.execute(ep, taker, approach, slow=True)
+        tk.timed(ep, lambda: sim.close_gripper(taker))
+        if not sim.fingers_touch(taker, oid):
+            tk.timed(ep, lambda: sim.open_gripper(taker))
+            tk.refresh()
+            retreat_to_home(tk, ep, taker)
+            put_back(tk, ep, giver, oid)
+            return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {taker.value} fingers missed {oid}")
+        sim.release_constraint(giver)
+        sim.attach(taker, oid)
+        tk.timed(ep, lambda: sim.open_gripper(giver))
+        tk.refresh()
+        retreat_to_home(tk, ep, giver)
+        o = tk.kb.obj(oid)
+        base = o.position[2] - o.spec.full_height / 2
+        if o.held_by is not taker or base < sim.scene.table.height + LIFTED_MARGIN:
+            return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} did not pass to the {taker.value} arm")
+        return acknowledge(AckStatus.SUCCESS, task, ep, f"handed {oid} from the {giver.value} to the {taker.value} arm")
+    put_back(tk, ep, giver, oid)
+    return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"the {taker.value} arm found no way to take {oid}")

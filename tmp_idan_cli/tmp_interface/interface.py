@@ -1,0 +1,138 @@
+"""TMP interface: ``TmpInterface``, the engine's ``TaskExecutor`` over the PyBullet world and OMPL."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any, Callable, Sequence
+
+from tmp_idan_cli.knowledge.knowledge_base import KnowledgeBase
+from tmp_idan_cli.motion.path_check import densify
+from tmp_idan_cli.motion.planners import DEFAULT_PLANNER
+from tmp_idan_cli.motion.protocol import resolution_of
+from tmp_idan_cli.perception.scene_perception import ObjectObservation, ScenePerception
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
+from tmp_idan_cli.tmp_interface.grasps import grasp_candidates
+from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge, joint_distance
+from tmp_idan_cli.tmp_interface.pick import GraspPlan, grasp_plans
+from tmp_idan_cli.tmp_interface.skills import SKILLS
+from tmp_idan_cli.world.ik import solve_ik
+from tmp_idan_cli.world.planning_world import PlanningWorld
+from tmp_idan_cli.world.simulation import Simulation
+from tmp_idan_cli.world.specs import SceneSpec, scene_spec
+
+
+BLOCKER_GRASPS_PER_ARM = 8  # grasps scored per arm when looking for what obstructs the target
+
+
+class TmpInterface:
+    """Owns the simulation, the planning copy, perception, the knowledge base and the planner choice.
+
+    Build it from a Scenario model (or a ``SceneSpec``); ``knowledge`` is the engine's ``SceneView``
+    and ``execute`` its ``TaskExecutor``.  Close it (or use ``with``) to free both physics clients.
+    """
+
+    def __init__(self, scenario: Any, *, planner: str = DEFAULT_PLANNER, gui: bool = False,
+                 cancel: Callable[[], bool] | None = None):
+        self.scene: SceneSpec = scenario if isinstance(scenario, SceneSpec) else scene_spec(scenario)
+        self.sim = Simulation(self.scene, gui=gui)
+        self.world = PlanningWorld(self.scene)
+        self.perception = ScenePerception(self.sim, self.scene)
+        self.knowledge = KnowledgeBase(self.perception, self.scene.target, reach_test=self._reach_test)
+        self.toolkit = MotionToolkit(self.world, self.sim, self.knowledge, planner=planner, limits=self.scene.limits,
+                                     seed=self.scene.seed, cancel=cancel)
+        self.knowledge.sync(self.world)
+        self._blockers_cache: tuple[tuple[object, ...], list[str]] | None = None
+
+    def __enter__(self) -> TmpInterface:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        self.world.close()
+        self.sim.close()
+
+    # ----- TaskExecutor ------------------------------------------------------------------------------
+    def execute(self, task: Task) -> Acknowledgement:
+        skill = SKILLS.get(task.skill)
+        if skill is None:
+            return acknowledge(AckStatus.EXECUTION_FAILED, task, Episode(), f"unknown skill {task.skill!r}")
+        ack = skill(self.toolkit, task)
+        # limits.execution_retries: a failed execution (a slipped grasp) is tried again from the
+        # new configuration; the acknowledgement then counts every attempt made.
+        for _ in range(self.scene.limits.execution_retries):
+            if ack.status is not AckStatus.EXECUTION_FAILED:
+                break
+            again = skill(self.toolkit, task)
+            ack = replace(again, attempts=ack.attempts + again.attempts, executions=ack.executions + again.executions,
+                          execution_s=ack.execution_s + again.execution_s)
+        return ack
+
+    # ----- queries for the engine ---------------------------------------------------------------------
+    def _reach_test(self, o: ObjectObservation, arm: Arm) -> bool:
+        """Some top-down or side grasp has an IK solution, obstacles ignored."""
+        seed = self.knowledge.arm_joints(arm)
+        return any(solve_ik(self.world, arm, g.pose, seed) is not None
+                   for g in grasp_candidates(o.spec, o.position, o.yaw, arm))
+
+    def blockers(self) -> list[str]:
+        """The engine's ``BlockerSource``: what obstructs the target now (cached per configuration)."""
+        from tmp_idan_cli.perception.scene_perception import Location
+
+        kb = self.knowledge
+        kb.refresh()
+        if kb.location(self.scene.target) is not Location.TABLE:
+            return []
+        key = tuple((oid, o.location, tuple(round(v, 3) for v in o.position)) for oid, o in kb.observation.objects.items())
+        if self._blockers_cache is None or self._blockers_cache[0] != key:
+            self._blockers_cache = (key, self.blocking_objects(self.scene.target))
+        return list(self._blockers_cache[1])
+
+    def blocking_objects(self, target: str) -> list[str]:
+        """Objects in the way of the target's least obstructed grasp, nearest along the motion first.
+
+        Every grasp with IK (others ignored) is scored by the objects its approach, grasp and lift
+        pass through; the least obstructed one is kept.  If it is clear and a collision-free
+        motion to it exists, nothing blocks the target.  Otherwise the motion to it is planned with
+        the other objects ignored and the densified motion is checked against each object.
+        """
+        tk, world = self.toolkit, self.world
+        tk.refresh()
+        others = [o for o in self.knowledge.observation.objects if o != target]
+        ignored = world.object_bodies(others)
+        scored = []
+        for arm in Arm:
+            start = self.knowledge.arm_joints(arm)
+            for gp in grasp_plans(tk, target, arm, ignored=ignored)[:BLOCKER_GRASPS_PER_ARM]:
+                local = self._collisions(arm, target, [gp.q_pre, gp.q_grasp], grasp=gp)
+                scored.append(((len(local), gp.grasp.kind != "top", joint_distance(start, gp.q_pre)), arm, gp, local))
+        if not scored:
+            return []
+        _, arm, gp, local = min(scored, key=lambda s: s[0])
+        start = self.knowledge.arm_joints(arm)
+        if not local and tk.plan(Episode(), arm, start, gp.q_pre, f"blockers of {target}") is not None:
+            return []
+        path = tk.plan(Episode(), arm, start, gp.q_pre, f"blockers of {target} (others ignored)", others)
+        transit = self._collisions(arm, target, list(path)) if path is not None else []
+        return list(dict.fromkeys([*transit, *local]))
+
+    def _collisions(self, arm: Arm, target: str, path: Sequence[Sequence[float]],
+                    grasp: GraspPlan | None = None) -> list[str]:
+        """Objects the densified joint path (and, given a grasp plan, its lift) passes through."""
+        world = self.world
+        motion = densify(path, resolution_of(world.space(arm)))
+        found: list[str] = []
+        with world.saved():
+            with world.touching_allowed(arm, target):
+                for q in motion:
+                    found.extend(o for o in sorted(world.colliding_objects(arm, q)) if o != target)
+            if grasp is not None:
+                q_lift = solve_ik(world, arm, grasp.grasp.lift_pose, grasp.q_grasp)
+                if q_lift is not None:
+                    world.set_arm(arm, grasp.q_grasp)
+                    world.attach(arm, target)
+                    for q in densify([grasp.q_grasp, q_lift], resolution_of(world.space(arm))):
+                        found.extend(o for o in sorted(world.colliding_objects(arm, q)) if o != target)
+        return list(dict.fromkeys(found))

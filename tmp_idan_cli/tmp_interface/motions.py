@@ -1,0 +1,120 @@
+"""TMP interface: the motion toolkit skills share: IK, Cartesian lines, planner queries, execution."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, Sequence
+
+from tmp_idan_cli.knowledge.knowledge_base import KnowledgeBase
+from tmp_idan_cli.motion.path_check import densify, first_invalid
+from tmp_idan_cli.motion.planner import plan_motion
+from tmp_idan_cli.motion.protocol import resolution_of
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, MotionAttempt, Task
+from tmp_idan_cli.world.ik import solve_ik
+from tmp_idan_cli.world.planning_world import PlanningWorld
+from tmp_idan_cli.world.simulation import Simulation
+from tmp_idan_cli.world.specs import Limits
+from tmp_idan_cli.world.transforms import Pose
+
+Config = tuple[float, ...]
+
+LINE_STEP = 0.01  # metres between IK waypoints along a straight Cartesian move
+LINE_MAX_JOINT_JUMP = 0.25  # rad between consecutive line waypoints: more means IK flipped branch
+LINE_SPEED = 0.5  # rad/s: Cartesian moves near objects go slower than free motions
+SEED_MODULUS = 2**32 - 2
+
+
+@dataclass
+class Episode:
+    """What one skill invocation accumulates for its acknowledgement."""
+
+    attempts: list[MotionAttempt] = field(default_factory=list)
+    executions: int = 0
+    execution_s: float = 0.0
+
+
+class MotionToolkit:
+    """Owns nothing; binds the planning world, the simulation and the planner settings for skills."""
+
+    def __init__(self, world: PlanningWorld, sim: Simulation, kb: KnowledgeBase, *, planner: str, limits: Limits,
+                 seed: int, cancel: Callable[[], bool] | None = None):
+        self.world, self.sim, self.kb = world, sim, kb
+        self.planner, self.limits, self.seed, self.cancel = planner, limits, seed, cancel
+        self.query_count = 0
+        # Where each object stood when last picked (x, y, surface z): a failed place puts it back.
+        self.picked_from: dict[str, tuple[float, float, float]] = {}
+
+    # ----- perception -> model --------------------------------------------------------------------
+    def refresh(self) -> None:
+        self.kb.refresh()
+        self.kb.sync(self.world)
+
+    # ----- geometry -------------------------------------------------------------------------------
+    def ik(self, arm: Arm, pose: Pose, seed: Sequence[float] | None = None) -> Config | None:
+        return solve_ik(self.world, arm, pose, seed)
+
+    def valid(self, arm: Arm, q: Sequence[float], ignored: frozenset[int] = frozenset()) -> bool:
+        with self.world.saved():
+            return self.world.is_valid(arm, q, ignored)
+
+    def line(self, arm: Arm, start_q: Sequence[float], start: Pose, end: Pose,
+             ignored: frozenset[int] = frozenset()) -> list[Config] | None:
+        """Joint waypoints moving the gripper straight from ``start`` to ``end``, checked densely."""
+        n = max(1, math.ceil(math.dist(start[0], end[0]) / LINE_STEP))
+        path: list[Config] = [tuple(start_q)]
+        for k in range(1, n + 1):
+            t = k / n
+            pos = tuple(a + (b - a) * t for a, b in zip(start[0], end[0]))
+            q = self.ik(arm, (pos, end[1]), path[-1])  # type: ignore[arg-type]
+            if q is None or max(abs(a - b) for a, b in zip(q, path[-1])) > LINE_MAX_JOINT_JUMP:
+                return None
+            path.append(q)
+        space = self.world.space(arm)
+        step = resolution_of(space)
+        with self.world.saved():
+            ok = first_invalid(lambda q: self.world.is_valid(arm, q, ignored), path, step) is None
+        return path if ok else None
+
+    # ----- planning -------------------------------------------------------------------------------
+    def next_seed(self) -> int:
+        """Deterministic per query: the scenario seed and how many queries came before."""
+        self.query_count += 1
+        return (self.seed * 1_000_003 + self.query_count) % SEED_MODULUS
+
+    def plan(self, episode: Episode, arm: Arm, start: Sequence[float], goal: Sequence[float], purpose: str,
+             ignored_objects: Iterable[str] = ()) -> tuple[Config, ...] | None:
+        space = self.world.space(arm, ignored_objects)
+        with self.world.saved():
+            result = plan_motion(space, start, goal, planner=self.planner, time_limit_s=self.limits.motion_time_s,
+                                 max_checks=self.limits.motion_checks, seed=self.next_seed(), cancel=self.cancel)
+        episode.attempts.append(MotionAttempt(planner=result.planner, arm=arm, purpose=purpose, solved=result.solved,
+                                              time_s=result.time_s, validity_checks=result.validity_checks,
+                                              path_length=result.path_length))
+        return result.path if result.solved else None
+
+    # ----- execution ------------------------------------------------------------------------------
+    def execute(self, episode: Episode, arm: Arm, path: Sequence[Sequence[float]], *, slow: bool = False) -> None:
+        t0 = time.perf_counter()
+        if slow:
+            self.sim.execute_path(arm, path, speed=LINE_SPEED)
+        else:
+            self.sim.execute_path(arm, densify(path, 0.05))
+        episode.executions += 1
+        episode.execution_s += time.perf_counter() - t0
+
+    def timed(self, episode: Episode, action: Callable[[], None]) -> None:
+        t0 = time.perf_counter()
+        action()
+        episode.execution_s += time.perf_counter() - t0
+
+
+def acknowledge(status: AckStatus, task: Task, episode: Episode, message: str = "") -> Acknowledgement:
+    return Acknowledgement(status=status, task=task, message=message, attempts=tuple(episode.attempts),
+                           executions=episode.executions, execution_s=episode.execution_s)
+
+
+def joint_distance(a: Sequence[float], b: Sequence[float]) -> float:
+    return math.dist(a, b)

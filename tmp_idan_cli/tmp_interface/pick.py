@@ -1,0 +1,107 @@
+"""TMP interface: the pick skill: grasp choice, IK, a motion to the pre-grasp, approach, close, lift."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from tmp_idan_cli.perception.scene_perception import Location
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
+from tmp_idan_cli.tmp_interface.grasps import Grasp, grasp_candidates
+from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge, joint_distance
+
+MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
+LIFTED_MARGIN = 0.04  # the object's base must be this far above the table top after the lift
+
+
+@dataclass(frozen=True)
+class GraspPlan:
+    grasp: Grasp
+    q_grasp: Config
+    q_pre: Config
+
+
+def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozenset[int] = frozenset(),
+                check: bool = True) -> list[GraspPlan]:
+    """Grasps whose pre-grasp and grasp have IK (collision-free when ``check``), nearest the arm first."""
+    o = tk.kb.obj(object_id)
+    start = tk.kb.arm_joints(arm)
+    plans = []
+    for g in grasp_candidates(o.spec, o.position, o.yaw, arm):
+        q_grasp = tk.ik(arm, g.pose, start)
+        if q_grasp is None:
+            continue
+        if check:
+            with tk.world.touching_allowed(arm, object_id):
+                if not tk.valid(arm, q_grasp, ignored):
+                    continue
+        q_pre = tk.ik(arm, g.pre_pose, q_grasp)
+        if q_pre is None or (check and not tk.valid(arm, q_pre, ignored)):
+            continue
+        plans.append(GraspPlan(g, q_grasp, q_pre))
+    return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", joint_distance(start, gp.q_pre)))
+
+
+def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm,
+                      ignored: frozenset[int] = frozenset()) -> tuple[list[Config], list[Config]] | None:
+    """The straight approach (hand may touch the object) and the straight lift (object carried)."""
+    with tk.world.touching_allowed(arm, object_id):
+        approach = tk.line(arm, gp.q_pre, gp.grasp.pre_pose, gp.grasp.pose, ignored)
+    if approach is None:
+        return None
+    with tk.world.saved():
+        tk.world.set_arm(arm, approach[-1])
+        tk.world.attach(arm, object_id)
+        lift = tk.line(arm, approach[-1], gp.grasp.pose, gp.grasp.lift_pose, ignored)
+    return (approach, lift) if lift is not None else None
+
+
+def pick(tk: MotionToolkit, task: Task) -> Acknowledgement:
+    ep = Episode()
+    arm, oid = task.arm, task.object_id
+    tk.refresh()
+    if tk.kb.held_by(arm) is not None:
+        return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {arm.value} arm already holds {tk.kb.held_by(arm)}")
+    if tk.kb.location(oid) in (Location.HELD, Location.FALLEN):
+        return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} is {tk.kb.location(oid).value}")
+    plans = grasp_plans(tk, oid, arm)
+    if not plans:
+        return acknowledge(AckStatus.NO_IK, task, ep, f"no collision-free grasp of {oid} for the {arm.value} arm")
+    start = tk.kb.arm_joints(arm)
+    tried = 0
+    for gp in plans:
+        lines = approach_and_lift(tk, gp, oid, arm)
+        if lines is None:
+            continue
+        tried += 1
+        path = tk.plan(ep, arm, start, gp.q_pre, f"pre-grasp {oid}")
+        if path is not None:
+            return _execute(tk, ep, task, gp, path, *lines)
+        if tried >= MAX_PLANNED_GRASPS:
+            break
+    if tried == 0:
+        return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"every straight approach to {oid} collides")
+    return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path to a pre-grasp of {oid}")
+
+
+def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, approach, lift) -> Acknowledgement:  # type: ignore[no-untyped-def]
+    arm, oid, sim = task.arm, task.object_id, tk.sim
+    o = tk.kb.obj(oid)
+    tk.picked_from[oid] = (o.position[0], o.position[1], o.position[2] - o.spec.full_height / 2)
+    tk.execute(ep, arm, path)
+    tk.execute(ep, arm, approach, slow=True)
+    tk.timed(ep, lambda: sim.close_gripper(arm))
+    if not sim.fingers_touch(arm, oid):
+        tk.timed(ep, lambda: sim.open_gripper(arm))
+        tk.refresh()
+        return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the fingers closed on nothing: {oid} moved")
+    sim.attach(arm, oid)
+    tk.execute(ep, arm, lift, slow=True)
+    tk.refresh()
+    o = tk.kb.obj(oid)
+    base = o.position[2] - o.spec.full_height / 2
+    if o.location is not Location.HELD or base < tk.sim.scene.table.height + LIFTED_MARGIN:
+        tk.timed(ep, lambda: sim.release(arm))
+        tk.refresh()
+        return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} was not lifted (base at z={base:.3f})")
+    return acknowledge(AckStatus.SUCCESS, task, ep, f"picked {oid} with a {gp.grasp.kind} grasp")

@@ -1,0 +1,100 @@
+"""TMP interface: where a held object may go: free storage slots on a fixed grid, and the goal pose."""
+
+from __future__ import annotations
+
+import math
+from typing import Iterable
+
+from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec
+from tmp_idan_cli.world.transforms import Pose, Quat, Vec3, compose, invert, quat_mul, yaw_quat
+
+SLOT_PITCH = 0.06  # centre-to-centre spacing of storage slots: a 2 cm cylinder plus finger room
+DROP_CLEARANCE = 0.004  # the object is released this far above the surface
+PRE_PLACE_HEIGHT = 0.10
+EDGE_MARGIN = 0.03
+# Turning the hand about the vertical keeps an upright object upright: try these turns in order.
+PLACE_TURNS = (0.0, math.pi / 4, -math.pi / 4, math.pi / 2, -math.pi / 2, 3 * math.pi / 4, -3 * math.pi / 4, math.pi)
+
+
+def storage_slots(region: RegionSpec) -> list[tuple[float, float]]:
+    """A deterministic grid over the region, the row farthest from the robot first (then by |y|).
+
+    Back to front because an object held from the side (after a handover) is set down with the
+    hand horizontal on the robot's side of it: the slots nearer the robot must still be empty.
+    """
+    # The epsilon keeps 0.18 / 0.06 from flooring to 2 in binary floating point.
+    nx = max(1, int((region.size[0] - 2 * EDGE_MARGIN) / SLOT_PITCH + 1e-6) + 1)
+    ny = max(1, int((region.size[1] - 2 * EDGE_MARGIN) / SLOT_PITCH + 1e-6) + 1)
+    x0 = region.center[0] - (nx - 1) * SLOT_PITCH / 2
+    y0 = region.center[1] - (ny - 1) * SLOT_PITCH / 2
+    slots = [(x0 + i * SLOT_PITCH, y0 + j * SLOT_PITCH) for i in range(nx) for j in range(ny)]
+    return sorted(slots, key=lambda s: (-round(s[0], 4), round(abs(s[1]), 4)))
+
+
+def free_slots(region: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float) -> list[tuple[float, float]]:
+    """Slots no object (given as x, y, footprint radius) overlaps once ``radius`` is placed there."""
+    occ = list(occupied)
+    return [s for s in storage_slots(region)
+            if all(math.dist(s, (x, y)) > r + radius + 0.01 for x, y, r in occ)]
+
+
+def goal_positions(region: RegionSpec) -> list[tuple[float, float]]:
+    """The goal's centre first, then a ring of nearby spots inside it."""
+    cx, cy = region.center
+    d = min(region.size) / 4
+    return [(cx, cy), (cx - d, cy), (cx + d, cy), (cx, cy - d), (cx, cy + d)]
+
+
+def object_place_pose(spec: ObjectSpec, xy: tuple[float, float], surface_z: float, current_orn: Quat) -> Pose:
+    """Upright at ``xy`` on the surface, keeping only the object's present heading.
+
+    An object that tilted in the hand (a slip, a handover) is set down straight: placing it at its
+    tilted orientation would drive a bottom corner into the surface.
+    """
+    return (xy[0], xy[1], surface_z + spec.full_height / 2 + DROP_CLEARANCE), yaw_quat(_heading(current_orn))
+
+
+def _heading(q: Quat) -> float:
+    x, y, z, w = q
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
+def spots_around(center: tuple[float, float], occupied: Iterable[tuple[float, float, float]], radius: float,
+                 inside: RegionSpec) -> list[tuple[float, float]]:
+    """``center`` first, then rings around it, each spot inside the region and clear of the others."""
+    occ = list(occupied)
+    spots = [center]
+    for ring, count in ((0.07, 8), (0.12, 12)):
+        spots += [(center[0] + ring * math.cos(2 * math.pi * k / count), center[1] + ring * math.sin(2 * math.pi * k / count))
+                  for k in range(count)]
+    return [s for s in spots if inside.contains(s[0], s[1], radius + 0.01)
+            and all(math.dist(s, (x, y)) > r + radius + 0.008 for x, y, r in occ)]
+
+
+def gripper_targets(object_target: Pose, grip_to_object: Pose) -> list[tuple[Pose, Pose]]:
+    """(place, pre-place) gripper poses that put the carried object at ``object_target``.
+
+    The hand may turn about the vertical through the object: the object turns with it and stays
+    upright, which gives IK several chances.
+    """
+    out = []
+    object_to_grip = invert(grip_to_object)
+    for turn in PLACE_TURNS:
+        turned: Pose = (object_target[0], quat_mul(yaw_quat(turn), object_target[1]))
+        grip = compose(turned, object_to_grip)
+        pre: Pose = ((grip[0][0], grip[0][1], grip[0][2] + PRE_PLACE_HEIGHT), grip[1])
+        out.append((grip, pre))
+    return out
+
+
+def lifted(pose: Pose, dz: float) -> Pose:
+    p: Vec3 = pose[0]
+    return (p[0], p[1], p[2] + dz), pose[1]
+
+
+def table_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float,
+                side: float) -> list[tuple[float, float]]:
+    """Free spots on a grid over the table, the edge on the ``side`` (+1 left, -1 right) first."""
+    grid = storage_slots(table)
+    return free_slots(table, occupied, radius) if not grid else sorted(
+        free_slots(table, occupied, radius), key=lambda s: (-side * round(s[1], 4), round(s[0], 4)))

@@ -1,0 +1,89 @@
+"""TMP interface: recovery after a failed place or handover: return to empty hands and the home pose.
+
+The domain's virtual node stands for a configuration with empty grippers; an object left in a hand
+would make every later pick by that arm fail, so a failed place or handover puts the object back.
+"""
+
+from __future__ import annotations
+
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.task_planner.protocol import Task
+from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit
+from tmp_idan_cli.tmp_interface.place_search import place_plans
+from tmp_idan_cli.tmp_interface.placements import lifted, spots_around, table_spots
+from tmp_idan_cli.world import baxter_model as bm
+
+MAX_PLANNED = 2
+RETREAT_HEIGHT = 0.08
+
+
+def put_back_note(tk: MotionToolkit, oid: str) -> str:
+    held = any(tk.kb.held_by(arm) == oid for arm in Arm)
+    return "; still held" if held else "; put back where it was picked"
+
+
+def free_the_hand(tk: MotionToolkit, ep: Episode, arm: Arm, oid: str) -> None:
+    """Put the object back; if this arm cannot (it came by a handover), hand it back first."""
+    if put_back(tk, ep, arm, oid) or tk.kb.held_by(arm) != oid:
+        return
+    other = Arm.LEFT if arm is Arm.RIGHT else Arm.RIGHT
+    if tk.kb.held_by(other) is not None:
+        return
+    from tmp_idan_cli.tmp_interface.handover import handover  # handover itself puts back through here
+
+    back = handover(tk, Task("handover", oid, arm, other))
+    ep.attempts.extend(back.attempts)
+    ep.executions += back.executions
+    ep.execution_s += back.execution_s
+    if back.ok:
+        put_back(tk, ep, other, oid)
+
+
+def put_back(tk: MotionToolkit, ep: Episode, arm: Arm, oid: str) -> bool:
+    """Return a held object to where it was picked (or the nearest free table spot); True if done."""
+    origin = tk.picked_from.get(oid)
+    if origin is None or tk.kb.held_by(arm) != oid:
+        return False
+    x, y, surface_z = origin
+    # Its own spot first; if that is lost or out of reach, the nearest free spots on the table.
+    occupied = [(o.position[0], o.position[1], o.spec.footprint_radius)
+                for o in tk.kb.observation.objects.values() if o.id != oid]
+    radius = tk.kb.obj(oid).spec.footprint_radius
+    table = tk.sim.scene.table
+    spots = spots_around((x, y), occupied, radius, table)
+    if (x, y) not in spots:
+        spots.insert(0, (x, y))
+    plans = place_plans(tk, arm, oid, spots, surface_z, keep_order=True)
+    if not plans:
+        # Handed over from the other arm, its spot may be out of this arm's reach: set it down
+        # anywhere free on the table, this arm's edge first.
+        side = 1.0 if arm is Arm.LEFT else -1.0
+        plans = place_plans(tk, arm, oid, table_spots(table, occupied, radius, side), table.height, keep_order=True)
+    for pp in plans[:MAX_PLANNED]:
+        path = tk.plan(ep, arm, tk.kb.arm_joints(arm), pp.q_pre, f"put {oid} back")
+        if path is None:
+            continue
+        tk.execute(ep, arm, path)
+        tk.execute(ep, arm, pp.lower, slow=True)
+        tk.timed(ep, lambda: tk.sim.release(arm))
+        tk.refresh()
+        retreat_to_home(tk, ep, arm)
+        return tk.kb.held_by(arm) is None
+    return False
+
+
+def retreat_to_home(tk: MotionToolkit, ep: Episode, arm: Arm) -> None:
+    """Back the empty hand straight up, then go home so the arm leaves the workspace clear.
+
+    Not reaching home is no failure of the skill: the object is where it should be, and the next
+    query simply starts from wherever the arm is.
+    """
+    q = tk.kb.arm_joints(arm)
+    up = tk.line(arm, q, tk.world.gripper_pose(arm), lifted(tk.world.gripper_pose(arm), RETREAT_HEIGHT))
+    if up is not None:
+        tk.execute(ep, arm, up, slow=True)
+        tk.refresh()
+    path = tk.plan(ep, arm, tk.kb.arm_joints(arm), bm.home(arm), "return home")
+    if path is not None:
+        tk.execute(ep, arm, path)
+    tk.refresh()

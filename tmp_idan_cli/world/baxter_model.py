@@ -1,0 +1,146 @@
+"""World backend: the Baxter description (URDF copy with absolute mesh paths, SRDF pairs, joint indices)."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib.metadata import PackageNotFoundError, distribution
+from pathlib import Path
+
+from tmp_idan_cli.schema.domain import Arm
+
+_PACKAGE_PREFIX = "package://example-robot-data/robots/baxter_description/"
+_DESCRIPTION = "cmeel.prefix/share/example-robot-data/robots/baxter_description"
+
+ARM_JOINT_SUFFIXES = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")
+
+# The untucked home pose from the measured notes: grippers at (0.58, +-0.18, 0.11), clear of the table.
+HOME_LEFT = (-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.50)
+# Mirroring across the xz-plane negates the joints whose axes lie in that plane's normal direction.
+HOME_RIGHT = (0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.50)
+
+
+def home(arm: Arm) -> tuple[float, ...]:
+    return HOME_LEFT if arm is Arm.LEFT else HOME_RIGHT
+
+
+def arm_joint_names(arm: Arm) -> tuple[str, ...]:
+    return tuple(f"{arm.value}_{s}" for s in ARM_JOINT_SUFFIXES)
+
+
+def finger_joint_names(arm: Arm) -> tuple[str, str]:
+    p = "l" if arm is Arm.LEFT else "r"
+    return (f"{p}_gripper_l_finger_joint", f"{p}_gripper_r_finger_joint")
+
+
+def finger_link_prefix(arm: Arm) -> str:
+    return "l_gripper_" if arm is Arm.LEFT else "r_gripper_"
+
+
+def gripper_link_name(arm: Arm) -> str:
+    return f"{arm.value}_gripper"
+
+
+@lru_cache(maxsize=1)
+def description_dir() -> Path:
+    """The installed ``baxter_description`` folder of example-robot-data (its cmeel prefix)."""
+    try:
+        dist = distribution("example-robot-data")
+    except PackageNotFoundError as exc:  # pragma: no cover - the dependency is declared
+        raise RuntimeError("example-robot-data is not installed (pip install example-robot-data)") from exc
+    path = Path(str(dist.locate_file(_DESCRIPTION)))
+    if not (path / "urdf" / "baxter.urdf").is_file():
+        raise RuntimeError(f"Baxter URDF not found under {path}")
+    return path
+
+
+def cache_dir() -> Path:
+    root = os.environ.get("TMP_IDAN_CACHE")
+    path = Path(root) if root else Path.home() / ".cache" / "tmp-idan"
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+@lru_cache(maxsize=1)
+def urdf_path() -> Path:
+    """A generated copy of the URDF whose ``package://`` mesh paths are absolute.
+
+    pybullet cannot resolve ROS package URIs; the copy is keyed by the source's content hash so a
+    changed installation regenerates it, and it is written atomically so parallel runs never read
+    half a file.
+    """
+    src = description_dir() / "urdf" / "baxter.urdf"
+    text = src.read_text()
+    digest = hashlib.sha1(text.encode() + str(src).encode()).hexdigest()[:12]
+    out = cache_dir() / f"baxter-{digest}.urdf"
+    if not out.is_file():
+        fixed = text.replace(_PACKAGE_PREFIX, str(description_dir()) + "/")
+        tmp = out.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(fixed)
+        tmp.replace(out)
+    return out
+
+
+@lru_cache(maxsize=1)
+def srdf_disabled_pairs() -> tuple[tuple[str, str], ...]:
+    """Link pairs the SRDF declares never in collision (adjacent, default, never, user)."""
+    text = (description_dir() / "srdf" / "baxter_manipulation.srdf").read_text()
+    return tuple(re.findall(r'<disable_collisions\s+link1="([^"]+)"\s+link2="([^"]+)"', text))
+
+
+@dataclass(frozen=True)
+class BaxterIndices:
+    """Joint and link indices of one loaded Baxter body, looked up by name (they are not contiguous)."""
+
+    joint_index: dict[str, int]  # joint name -> index (== child link index in pybullet)
+    link_index: dict[str, int]  # link name -> index; the base link is -1
+    parent_link: dict[int, int]  # link index -> parent link index
+    movable: tuple[int, ...]  # indices of non-fixed joints, in index order
+    lower: dict[int, float]
+    upper: dict[int, float]
+    max_force: dict[int, float]
+
+    def arm_joints(self, arm: Arm) -> tuple[int, ...]:
+        return tuple(self.joint_index[n] for n in arm_joint_names(arm))
+
+    def finger_joints(self, arm: Arm) -> tuple[int, int]:
+        a, b = finger_joint_names(arm)
+        return (self.joint_index[a], self.joint_index[b])
+
+    def gripper_link(self, arm: Arm) -> int:
+        return self.link_index[gripper_link_name(arm)]
+
+    def hand_links(self, arm: Arm) -> frozenset[int]:
+        """The gripper base and finger links, which may touch an object being grasped."""
+        prefix = finger_link_prefix(arm)
+        names = [n for n in self.link_index if n.startswith(prefix)]
+        names += [f"{arm.value}_gripper_base_link", gripper_link_name(arm), f"{arm.value}_hand"]
+        return frozenset(self.link_index[n] for n in names if n in self.link_index)
+
+    def arm_limits(self, arm: Arm) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        js = self.arm_joints(arm)
+        return tuple(self.lower[j] for j in js), tuple(self.upper[j] for j in js)
+
+
+def read_indices(p, client: int, body: int) -> BaxterIndices:  # type: ignore[no-untyped-def]
+    """Read names, limits and efforts of a loaded Baxter through pybullet module ``p``."""
+    joint_index: dict[str, int] = {}
+    link_index: dict[str, int] = {"base": -1}
+    parent: dict[int, int] = {}
+    movable: list[int] = []
+    lower: dict[int, float] = {}
+    upper: dict[int, float] = {}
+    force: dict[int, float] = {}
+    for j in range(p.getNumJoints(body, physicsClientId=client)):
+        info = p.getJointInfo(body, j, physicsClientId=client)
+        joint_index[info[1].decode()] = j
+        link_index[info[12].decode()] = j
+        parent[j] = info[16]
+        if info[2] != p.JOINT_FIXED:
+            movable.append(j)
+            lower[j], upper[j] = float(info[8]), float(info[9])
+            force[j] = float(info[10]) if info[10] > 0 else 50.0
+    return BaxterIndices(joint_index, link_index, parent, tuple(movable), lower, upper, force)

@@ -1,0 +1,188 @@
+"""World backend: the physics client that stands in for the real robot (position-controlled Baxter)."""
+
+from __future__ import annotations
+
+import contextlib
+import math
+from typing import Sequence
+
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.world import baxter_model as bm
+from tmp_idan_cli.world.quiet import import_pybullet, quiet
+from tmp_idan_cli.world.scene_builder import SceneBodies, build_scene
+from tmp_idan_cli.world.specs import SceneSpec
+
+from tmp_idan_cli.world.transforms import Pose
+
+TIME_STEP = 1.0 / 240.0
+JOINT_SPEED = 1.0  # rad/s along a path: slow enough that position control tracks it closely
+ARM_FORCE_FLOOR = 150.0  # N m; the URDF's 15-50 N m efforts let the heavy arm sag under gravity
+FINGER_FORCE = 40.0
+# pybullet's default position gain (0.1) lets the arm lag 0.04 rad behind a 1 rad/s path, 3 cm at
+# the gripper, enough to knock over neighbours the planner cleared; 0.3 measured best (0.01 rad).
+POSITION_GAIN = 0.3
+SETTLE_TOLERANCE = 2e-3  # rad
+
+
+class Simulation:
+    """A DIRECT (or GUI) client with a dynamic scene; Baxter loads with visuals only under GUI.
+
+    No self-collision here: enabling it makes the position-controlled arm drift off target.
+    """
+
+    def __init__(self, scene: SceneSpec, *, gui: bool = False):
+        self.p = p = import_pybullet()
+        self.scene = scene
+        with quiet():
+            self.client = p.connect(p.GUI if gui else p.DIRECT)
+            flags = 0 if gui else p.URDF_IGNORE_VISUAL_SHAPES
+            self.robot = p.loadURDF(str(bm.urdf_path()), useFixedBase=True, flags=flags, physicsClientId=self.client)
+        p.setGravity(0, 0, -9.81, physicsClientId=self.client)
+        p.setTimeStep(TIME_STEP, physicsClientId=self.client)
+        self.ix = bm.read_indices(p, self.client, self.robot)
+        self._link_names = {i: n for n, i in self.ix.link_index.items()}
+        self.bodies: SceneBodies = build_scene(p, self.client, scene, dynamic_objects=True, visuals=True)
+        # Resting objects may sleep: stepping 64 awake objects costs 4.3 ms, asleep 0.4 ms.  Bullet
+        # wakes a sleeping body as soon as anything active touches it.
+        for body in self.bodies.objects.values():
+            p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.client)
+        self.attached: dict[Arm, tuple[str, int]] = {}
+        self.sim_time = 0.0
+        self._targets: dict[int, float] = {}
+        self._joints: list[int] = []
+        self._forces: list[float] | None = None  # fixed once every joint has a target
+        for arm in Arm:
+            for j, v in zip(self.ix.arm_joints(arm), bm.home(arm)):
+                p.resetJointState(self.robot, j, v, physicsClientId=self.client)
+                self._targets[j] = v
+            for j, v in zip(self.ix.finger_joints(arm), self._finger_open(arm)):
+                p.resetJointState(self.robot, j, v, physicsClientId=self.client)
+                self._targets[j] = v
+        self._targets[self.ix.joint_index["head_pan"]] = 0.0
+        self.step(60)  # let the objects settle on the table
+
+    def close(self) -> None:
+        with contextlib.suppress(Exception):
+            self.p.disconnect(physicsClientId=self.client)
+
+    # ----- reading -----------------------------------------------------------------------------------
+    def arm_config(self, arm: Arm) -> tuple[float, ...]:
+        states = self.p.getJointStates(self.robot, self.ix.arm_joints(arm), physicsClientId=self.client)
+        return tuple(s[0] for s in states)
+
+    def finger_positions(self, arm: Arm) -> tuple[float, float]:
+        a, b = self.p.getJointStates(self.robot, self.ix.finger_joints(arm), physicsClientId=self.client)
+        return a[0], b[0]
+
+    def gripper_pose(self, arm: Arm) -> Pose:
+        s = self.p.getLinkState(self.robot, self.ix.gripper_link(arm), computeForwardKinematics=True,
+                                physicsClientId=self.client)
+        return tuple(s[4]), tuple(s[5])  # type: ignore[return-value]
+
+    def object_pose(self, object_id: str) -> Pose:
+        pos, orn = self.p.getBasePositionAndOrientation(self.bodies.objects[object_id], physicsClientId=self.client)
+        return tuple(pos), tuple(orn)  # type: ignore[return-value]
+
+    # ----- acting ---------------------------------------------------------------------------------
+    def _command(self) -> None:
+        if self._forces is None:
+            fingers = {j for arm in Arm for j in self.ix.finger_joints(arm)}
+            self._joints = list(self._targets)
+            self._forces = [FINGER_FORCE if j in fingers else max(self.ix.max_force[j], ARM_FORCE_FLOOR)
+                            for j in self._joints]
+        self.p.setJointMotorControlArray(self.robot, self._joints, self.p.POSITION_CONTROL,
+                                         targetPositions=[self._targets[j] for j in self._joints], forces=self._forces,
+                                         positionGains=[POSITION_GAIN] * len(self._joints), physicsClientId=self.client)
+
+    def step(self, n: int = 1) -> None:
+        self._command()
+        for _ in range(n):
+            self.p.stepSimulation(physicsClientId=self.client)
+        self.sim_time += n * TIME_STEP
+
+    def execute_path(self, arm: Arm, path: Sequence[Sequence[float]], speed: float = JOINT_SPEED) -> float:
+        """Track a joint path with position control; returns the simulated seconds it took."""
+        start = self.sim_time
+        joints = self.ix.arm_joints(arm)
+        prev = self.arm_config(arm)
+        for q in path:
+            delta = max(abs(a - b) for a, b in zip(q, prev)) if prev else 0.0
+            n = max(1, math.ceil(delta / (speed * TIME_STEP)))
+            for k in range(1, n + 1):
+                for j, a, b in zip(joints, prev, q):
+                    self._targets[j] = a + (b - a) * k / n
+                self.step()
+            prev = tuple(q)
+        self.settle(arm)
+        return self.sim_time - start
+
+    def settle(self, arm: Arm, max_steps: int = 240) -> None:
+        joints = self.ix.arm_joints(arm)
+        for _ in range(max_steps):
+            q = self.arm_config(arm)
+            if max(abs(q[i] - self._targets[j]) for i, j in enumerate(joints)) < SETTLE_TOLERANCE:
+                return
+            self.step()
+
+    def _finger_open(self, arm: Arm) -> tuple[float, float]:
+        a, b = self.ix.finger_joints(arm)
+        return self.ix.upper[a], self.ix.lower[b]
+
+    def open_gripper(self, arm: Arm, steps: int = 60) -> None:
+        for j, v in zip(self.ix.finger_joints(arm), self._finger_open(arm)):
+            self._targets[j] = v
+        self.step(steps)
+
+    def close_gripper(self, arm: Arm, steps: int = 90) -> None:
+        """Command both finger joints closed (pybullet ignores the URDF's mimic tag)."""
+        for j in self.ix.finger_joints(arm):
+            self._targets[j] = 0.0
+        self.step(steps)
+
+    def attach(self, arm: Arm, object_id: str) -> None:
+        """Fix the object to the gripper where it is now: the robust grasp once the fingers closed."""
+        p, c = self.p, self.client
+        self.release_constraint(arm)
+        body = self.bodies.objects[object_id]
+        g_pos, g_orn = self.gripper_pose(arm)
+        inv = p.invertTransform(g_pos, g_orn)
+        rel_pos, rel_orn = p.multiplyTransforms(inv[0], inv[1], *self.object_pose(object_id))
+        cid = p.createConstraint(self.robot, self.ix.gripper_link(arm), body, -1, p.JOINT_FIXED, [0, 0, 0],
+                                 rel_pos, [0, 0, 0], parentFrameOrientation=rel_orn, physicsClientId=c)
+        p.changeConstraint(cid, maxForce=500, physicsClientId=c)
+        # A carried object must never fall asleep while the arm pauses.
+        p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP | p.ACTIVATION_STATE_DISABLE_SLEEPING,
+                         physicsClientId=c)
+        self.attached[arm] = (object_id, cid)
+
+    def release_constraint(self, arm: Arm) -> None:
+        held = self.attached.pop(arm, None)
+        if held is not None:
+            p, c = self.p, self.client
+            p.removeConstraint(held[1], physicsClientId=c)
+            p.changeDynamics(self.bodies.objects[held[0]], -1,
+                             activationState=p.ACTIVATION_STATE_WAKE_UP | p.ACTIVATION_STATE_ENABLE_SLEEPING,
+                             physicsClientId=c)
+
+    def release(self, arm: Arm) -> None:
+        """Drop the attachment and open the fingers, letting the object settle where it is."""
+        self.release_constraint(arm)
+        self.open_gripper(arm, steps=90)
+
+    def fingers_touch(self, arm: Arm, object_id: str) -> bool:
+        """Whether both fingers of the arm are in contact with the object (a real grasp, not air)."""
+        body = self.bodies.objects[object_id]
+        prefix = bm.finger_link_prefix(arm)
+        sides = {"l": f"{prefix}l_finger", "r": f"{prefix}r_finger"}
+        touched = set()
+        for cp in self.p.getContactPoints(self.robot, body, physicsClientId=self.client):
+            name = self._link_names.get(cp[3], "")
+            for side, stem in sides.items():
+                if name.startswith(stem):
+                    touched.add(side)
+        return touched == {"l", "r"}
+
+
+    def holding(self, arm: Arm) -> str | None:
+        held = self.attached.get(arm)
+        return held[0] if held else None
