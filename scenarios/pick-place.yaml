@@ -6,7 +6,7 @@
 # (x forward, y left, z up, metres); objects stand on the table top.  Optional keys and defaults:
 #   seed: 0                      planner seed (OMPL's RNG), so runs reproduce
 #   table: {center: [0.625, 0.0], size: [0.35, 0.90], height: -0.10}    top surface z = height
-#   storage: {center: [0.55, -0.58], size: [0.24, 0.20], height: -0.10} beside the right arm
+#   storage: {center: [0.48, -0.66], size: [0.30, 0.32], height: -0.10} beside the right arm
 #   goal:    {center: [0.55, 0.58],  size: [0.20, 0.20], height: -0.10} beside the left arm
 #   limits: {depth: 100, motion_time_s: 1.0, motion_checks: null, execution_retries: 0}
 #            (motion_checks null: derived from motion_time_s by the motion planner)

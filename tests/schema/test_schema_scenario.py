@@ -155,7 +155,7 @@ def test_clutter_gathers_around_the_target() -> None:
         generated = generate_clutter(Clutter(count=8), seed, DEFAULT_TABLE)
         target = next(o for o in generated.objects if o.id == generated.target)
         nearest = sorted(math.dist(o.position, target.position) for o in generated.objects if o is not target)
-        # the default spread (0.10 m) widens only when full: 7 neighbours fit well inside 0.2 m
+        # the default spread (0.06 m) widens only when full: 7 neighbours fit well inside 0.2 m
         assert nearest[-1] < 0.2, (seed, nearest)
 
 

@@ -21,6 +21,10 @@ PALETTE = ("blue", "green", "yellow", "orange", "purple", "brown", "gray", "whit
 # positions tried per object before the table counts as full: enough for 64 objects (about 40 %
 # of the usable area) to place in a few thousand draws in total
 TRIES_PER_OBJECT = 4000
+# the target is drawn this far inside the usable area's far edge and sides: the far corners are at
+# the edge of the arms' reach, where a cluttered object has too few grasps left to be retrieved
+TARGET_FAR_MARGIN = 0.08
+TARGET_SIDE_MARGIN = 0.15
 # draws around the target before the clutter circle widens, and by how much
 TRIES_PER_SPREAD = 60
 SPREAD_GROWTH = 1.15
@@ -81,7 +85,10 @@ def generate_clutter(spec: Clutter, seed: int, table: Region, target: str | None
         for attempt in range(TRIES_PER_OBJECT):
             if centre is not None and spread is not None and spread > diagonal:
                 centre = None  # the circle covers the whole area: draw uniformly from now on
-            if centre is None:
+            if index == target_index and spread is not None:
+                x = rng.uniform(xs[0] + hx, xs[1] - TARGET_FAR_MARGIN)
+                y = rng.uniform(ys[0] + TARGET_SIDE_MARGIN, ys[1] - TARGET_SIDE_MARGIN)
+            elif centre is None:
                 x = rng.uniform(xs[0] + hx, xs[1] - hx)
                 y = rng.uniform(ys[0] + hy, ys[1] - hy)
             else:

@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from tmp_idan_cli.schema import scenario as scenario_defaults
+
 Shape = Literal["cylinder", "box"]
 
 COLORS: dict[str, tuple[float, float, float, float]] = {
@@ -78,11 +80,14 @@ class Limits:
     execution_retries: int = 0  # re-runs of a skill whose execution failed before acknowledging it
 
 
-# Defaults chosen from the measured reach: storage beside the right arm, goal beside the left arm,
-# both at table height and clear of the table's footprint.
-DEFAULT_TABLE = RegionSpec(center=(0.625, 0.0), size=(0.35, 0.90), height=-0.10)
-DEFAULT_STORAGE = RegionSpec(center=(0.55, -0.58), size=(0.24, 0.20), height=-0.10)
-DEFAULT_GOAL = RegionSpec(center=(0.55, 0.58), size=(0.20, 0.20), height=-0.10)
+# The scenario format's defaults (one place: the schema layer), as plain specs.
+def _region(r: Any) -> RegionSpec:
+    return RegionSpec(center=tuple(r.center), size=tuple(r.size), height=r.height)  # type: ignore[arg-type]
+
+
+DEFAULT_TABLE = _region(scenario_defaults.DEFAULT_TABLE)
+DEFAULT_STORAGE = _region(scenario_defaults.DEFAULT_STORAGE)
+DEFAULT_GOAL = _region(scenario_defaults.DEFAULT_GOAL)
 
 
 @dataclass(frozen=True)
