@@ -1,5 +1,5 @@
 # pick-place: the paper's toy example (Fig. 1 and Fig. 2) with Baxter's right arm only.  The red
-# target stands behind two blockers; whichever object is cheapest is picked, blockers go to
+# target stands boxed in by three blockers; whichever object is cheapest is picked, blockers go to
 # storage and the next graph grows, until the target is placed in the goal area.
 #
 # Also the documented example of the scenario syntax.  Positions are in Baxter's base frame
@@ -24,8 +24,9 @@ description: One-arm pick and place (Fig. 2); right arm, two blockers in front o
 storage: {center: [0.45, -0.60], size: [0.20, 0.20], height: -0.10}
 goal:    {center: [0.68, -0.60], size: [0.16, 0.20], height: -0.10}
 limits: {depth: 10, motion_time_s: 1.0}
-objects:
+objects:                             # the target boxed in on three sides, so the network deepens
   - {id: red,   shape: cylinder, radius: 0.02, height: 0.12, position: [0.68, -0.20], color: red}
-  - {id: blue,  shape: cylinder, radius: 0.02, height: 0.12, position: [0.62, -0.20], color: blue}
-  - {id: green, shape: box, size: [0.035, 0.035, 0.12], position: [0.68, -0.26], yaw: 0.3, color: green}
+  - {id: blue,  shape: box, size: [0.03, 0.03, 0.12], position: [0.639, -0.20], color: blue}
+  - {id: green, shape: box, size: [0.03, 0.03, 0.12], position: [0.68, -0.241], color: green}
+  - {id: white, shape: box, size: [0.03, 0.03, 0.12], position: [0.68, -0.159], color: white}
   - {id: gray,  shape: box, size: [0.03, 0.04, 0.10], position: [0.55, 0.10], color: gray}

@@ -18,7 +18,7 @@ PAD_CENTER_BACK = 0.015  # the pads' centre lies this far behind the gripper fra
 TOP_DEPTH = 0.02  # the gripper frame sits this far below an object's top in a top-down grasp
 PAD_BEYOND_TIP = 0.0035  # the paddle tips reach this far past the gripper frame
 PRE_GRASP_BACKOFF = 0.11  # pre-grasp: back along the approach (the brief's 10-12 cm)
-LIFT_HEIGHT = 0.12
+LIFT_HEIGHT = 0.20  # carried objects pass 6 cm above the tallest (0.14 m) object top, lag included
 TOP_YAWS = 6  # finger-axis headings tried for symmetric objects, over half a turn
 SIDE_HEADINGS = (0.0, -math.pi / 6, math.pi / 6)  # approach headings around the shoulder's radial
 
