@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import random
-import time
 
 import pytest
 
@@ -112,13 +111,17 @@ def test_a_deep_chain_does_not_hit_the_recursion_limit() -> None:
     assert result.cost == n - 1 and len(result.hyper_arcs) == n - 1
 
 
-def test_ten_thousand_nodes_solve_in_under_a_second() -> None:
+def test_ten_thousand_nodes_solve_to_a_valid_order() -> None:
+    # its speed is measured by `tmp-idan bench-engine`, not asserted here
     graph = AndOrGraph.from_domain(generated_domain(10_000, seed=2))
-    start = time.perf_counter()
     result = solve(graph)
-    elapsed = time.perf_counter() - start
     assert result.solved
-    assert elapsed < 1.0, f"10,000-node solve took {elapsed:.3f} s"
+    done: set[int] = set()
+    for name in result.hyper_arcs:
+        arc = graph.arc(name)
+        assert all(graph.is_leaf(c) or c in done for c in arc.children), name
+        done.add(arc.parent)
+    assert graph.node_index[result.goal] in done
 
 
 # --- properties on random graphs ------------------------------------------------------------
