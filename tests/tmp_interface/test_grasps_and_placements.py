@@ -5,8 +5,14 @@ from __future__ import annotations
 import math
 
 from tmp_idan_cli.schema.domain import Arm
-from tmp_idan_cli.tmp_interface.grasps import PRE_GRASP_BACKOFF, TOP_DEPTH, grasp_candidates, top_grasps
-from tmp_idan_cli.tmp_interface.placements import free_slots, gripper_targets, storage_slots
+from tmp_idan_cli.tmp_interface.grasps import LIFT_HEIGHT, PRE_GRASP_BACKOFF, TOP_DEPTH, grasp_candidates, top_grasps
+from tmp_idan_cli.tmp_interface.placements import (
+    PRE_PLACE_HEIGHT,
+    SLOT_PITCH,
+    free_slots,
+    gripper_targets,
+    storage_slots,
+)
 from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec
 from tmp_idan_cli.world.transforms import axis, compose, invert
 
@@ -26,7 +32,7 @@ def test_cylinder_gets_top_grasps_at_several_yaws_and_side_grasps() -> None:
     for g in grasps:
         back = math.dist(g.pre_pose[0], g.pose[0])
         assert abs(back - PRE_GRASP_BACKOFF) < 1e-9
-        assert abs(g.lift_pose[0][2] - g.pose[0][2] - 0.12) < 1e-9
+        assert abs(g.lift_pose[0][2] - g.pose[0][2] - LIFT_HEIGHT) < 1e-9
 
 
 def test_side_grasps_are_horizontal_with_fingers_across() -> None:
@@ -50,7 +56,10 @@ def test_storage_slots_are_deterministic_and_skip_occupied_ones() -> None:
     assert slots == storage_slots(region) and len(slots) >= 4
     assert all(region.contains(x, y) for x, y in slots)
     free = free_slots(region, [(slots[0][0], slots[0][1], 0.02)], 0.02)
-    assert free == slots[1:]  # the neighbours, one pitch away, stay free for a 2 cm cylinder
+    # the neighbours, one pitch away, stay free for a 2 cm cylinder, but come after the others
+    assert sorted(free) == sorted(slots[1:])
+    crowded = [s for s in slots[1:] if math.dist(s, slots[0]) < 1.5 * SLOT_PITCH]
+    assert crowded and free[-len(crowded):] == crowded
 
 
 def test_gripper_targets_put_the_object_where_asked() -> None:
@@ -59,5 +68,5 @@ def test_gripper_targets_put_the_object_where_asked() -> None:
     for grip, pre in gripper_targets(target, grip_to_object):
         placed = compose(grip, grip_to_object)
         assert math.dist(placed[0], target[0]) < 1e-9
-        assert abs(pre[0][2] - grip[0][2] - 0.10) < 1e-9
+        assert abs(pre[0][2] - grip[0][2] - PRE_PLACE_HEIGHT) < 1e-9
         assert math.dist(compose(invert(grip), grip)[0], (0, 0, 0)) < 1e-9

@@ -156,7 +156,9 @@ class Clutter(_Frozen):
     radius: tuple[Positive, Positive] = (0.015, 0.020)  # cylinders: radius range
     box_side: tuple[Positive, Positive] = (0.025, 0.035)  # boxes: footprint side range
     height: tuple[Positive, Positive] = (0.10, 0.14)  # both: height range
-    clearance: Annotated[float, Field(strict=True, ge=0)] = 0.006  # gap kept between objects
+    # gap kept between objects: 1 cm, about a finger's thickness; at 3-6 mm whole clusters were left
+    # with no grasp for either hand (every object boxed in by its neighbours), which only pushing solves
+    clearance: Annotated[float, Field(strict=True, ge=0)] = 0.010
     # clutter gathers around the target, as on the paper's tables: the others are drawn within
     # this distance of it, the circle widening as it fills; null spreads them over the whole table
     spread: Positive | None = 0.06

@@ -19,7 +19,8 @@ def place(tk: MotionToolkit, task: Task) -> Acknowledgement:
     tk.refresh()
     if tk.kb.held_by(arm) != oid:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {arm.value} arm does not hold {oid}")
-    plans = place_plans(tk, arm, oid, *spots_in(tk, oid, where))
+    # storage slots come in order of preference (least crowded first); goal spots nearest first
+    plans = place_plans(tk, arm, oid, *spots_in(tk, oid, where), keep_order=where is Place.STORAGE)
     if not plans:
         free_the_hand(tk, ep, arm, oid)
         return acknowledge(AckStatus.NO_IK, task, ep, f"no reachable free spot in {where.value} for {oid}"

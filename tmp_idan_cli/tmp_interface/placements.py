@@ -10,7 +10,7 @@ from tmp_idan_cli.world.transforms import Pose, Quat, Vec3, compose, invert, qua
 
 SLOT_PITCH = 0.06  # centre-to-centre spacing of storage slots: a 2 cm cylinder plus finger room
 DROP_CLEARANCE = 0.004  # the object is released this far above the surface
-PRE_PLACE_HEIGHT = 0.10
+PRE_PLACE_HEIGHT = 0.18  # descend straight down from above every object top (0.14 m) nearby
 EDGE_MARGIN = 0.03
 # Turning the hand about the vertical keeps an upright object upright: try these turns in order.
 PLACE_TURNS = (0.0, math.pi / 4, -math.pi / 4, math.pi / 2, -math.pi / 2, 3 * math.pi / 4, -3 * math.pi / 4, math.pi)
@@ -32,10 +32,16 @@ def storage_slots(region: RegionSpec) -> list[tuple[float, float]]:
 
 
 def free_slots(region: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float) -> list[tuple[float, float]]:
-    """Slots no object (given as x, y, footprint radius) overlaps once ``radius`` is placed there."""
+    """Slots no object (given as x, y, footprint radius) overlaps once ``radius`` is placed there.
+
+    Least crowded first (fewest stored objects within one and a half pitches), then in grid
+    order: a hand setting an object down beside a neighbour 6 cm away can knock it over, so the
+    storage fills every other slot before it packs them.
+    """
     occ = list(occupied)
-    return [s for s in storage_slots(region)
-            if all(math.dist(s, (x, y)) > r + radius + 0.01 for x, y, r in occ)]
+    free = [s for s in storage_slots(region) if all(math.dist(s, (x, y)) > r + radius + 0.01 for x, y, r in occ)]
+    crowding = {s: sum(1 for x, y, _ in occ if math.dist(s, (x, y)) < 1.5 * SLOT_PITCH) for s in free}
+    return sorted(free, key=lambda s: crowding[s])
 
 
 def goal_positions(region: RegionSpec) -> list[tuple[float, float]]:
