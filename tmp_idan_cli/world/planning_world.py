@@ -13,6 +13,7 @@ from tmp_idan_cli.world.scene_builder import SceneBodies, build_scene, create_ob
 from tmp_idan_cli.world.specs import ObjectSpec, SceneSpec
 
 from tmp_idan_cli.world.transforms import Pose
+from tmp_idan_cli.world.client_queries import ClientQueries
 
 PENETRATION_TOLERANCE = 1e-3  # contacts shallower than this are resting contacts, not collisions
 HELD_MASS = 0.1  # two mass-0 bodies never report contacts: a carried object needs some mass
@@ -25,7 +26,7 @@ class _Held:
     grip_to_object: Pose
 
 
-class PlanningWorld:
+class PlanningWorld(ClientQueries):
     """A DIRECT client with a self-colliding, visual-free Baxter and static copies of the objects.
 
     The state here (joint values, object poses, what is held) is a model synced from the knowledge
@@ -79,10 +80,6 @@ class PlanningWorld:
     def arm_limits(self, arm: Arm) -> tuple[tuple[float, ...], tuple[float, ...]]:
         return self.ix.arm_limits(arm)
 
-    def arm_config(self, arm: Arm) -> tuple[float, ...]:
-        states = self.p.getJointStates(self.robot, self._arm_joints[arm], physicsClientId=self.client)
-        return tuple(s[0] for s in states)
-
     def set_arm(self, arm: Arm, q: Sequence[float]) -> None:
         self.p.resetJointStatesMultiDof(self.robot, self._arm_joints[arm], [[float(v)] for v in q],
                                         physicsClientId=self.client)
@@ -94,15 +91,6 @@ class PlanningWorld:
     def open_fingers(self, arm: Arm) -> None:
         a, b = self.ix.finger_joints(arm)
         self.set_fingers(arm, (self.ix.upper[a], self.ix.lower[b]))
-
-    def gripper_pose(self, arm: Arm) -> Pose:
-        s = self.p.getLinkState(self.robot, self.ix.gripper_link(arm), computeForwardKinematics=True,
-                                physicsClientId=self.client)
-        return tuple(s[4]), tuple(s[5])  # type: ignore[return-value]
-
-    def object_pose(self, object_id: str) -> Pose:
-        pos, orn = self.p.getBasePositionAndOrientation(self.bodies.objects[object_id], physicsClientId=self.client)
-        return tuple(pos), tuple(orn)  # type: ignore[return-value]
 
     def set_object_pose(self, object_id: str, pose: Pose) -> None:
         self.p.resetBasePositionAndOrientation(self.bodies.objects[object_id], pose[0], pose[1],

@@ -13,6 +13,7 @@ from tmp_idan_cli.world.scene_builder import SceneBodies, build_scene
 from tmp_idan_cli.world.specs import SceneSpec
 
 from tmp_idan_cli.world.transforms import Pose
+from tmp_idan_cli.world.client_queries import ClientQueries
 
 TIME_STEP = 1.0 / 240.0
 JOINT_SPEED = 1.0  # rad/s along a path: slow enough that position control tracks it closely
@@ -24,7 +25,7 @@ POSITION_GAIN = 0.3
 SETTLE_TOLERANCE = 2e-3  # rad
 
 
-class Simulation:
+class Simulation(ClientQueries):
     """A DIRECT (or GUI) client with a dynamic scene; Baxter loads with visuals only under GUI.
 
     No self-collision here: enabling it makes the position-controlled arm drift off target.
@@ -66,22 +67,9 @@ class Simulation:
             self.p.disconnect(physicsClientId=self.client)
 
     # ----- reading -----------------------------------------------------------------------------------
-    def arm_config(self, arm: Arm) -> tuple[float, ...]:
-        states = self.p.getJointStates(self.robot, self.ix.arm_joints(arm), physicsClientId=self.client)
-        return tuple(s[0] for s in states)
-
     def finger_positions(self, arm: Arm) -> tuple[float, float]:
         a, b = self.p.getJointStates(self.robot, self.ix.finger_joints(arm), physicsClientId=self.client)
         return a[0], b[0]
-
-    def gripper_pose(self, arm: Arm) -> Pose:
-        s = self.p.getLinkState(self.robot, self.ix.gripper_link(arm), computeForwardKinematics=True,
-                                physicsClientId=self.client)
-        return tuple(s[4]), tuple(s[5])  # type: ignore[return-value]
-
-    def object_pose(self, object_id: str) -> Pose:
-        pos, orn = self.p.getBasePositionAndOrientation(self.bodies.objects[object_id], physicsClientId=self.client)
-        return tuple(pos), tuple(orn)  # type: ignore[return-value]
 
     # ----- acting ---------------------------------------------------------------------------------
     def _command(self) -> None:
