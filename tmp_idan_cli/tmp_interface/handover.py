@@ -114,12 +114,7 @@ def _take(tk: MotionToolkit, ep: Episode, task: Task, giver: Arm, taker: Arm, oi
         path = tk.plan(ep, taker, tk.kb.arm_joints(taker), gp.q_pre, f"handover pre-grasp {oid}")
         if path is None:
             continue
-        tk.execute(ep, taker, path)
-        tk.execute(ep, taker, approach, slow=True)
-        tk.timed(ep, lambda: sim.close_gripper(taker))
-        if not sim.fingers_touch(taker, oid):
-            tk.timed(ep, lambda: sim.open_gripper(taker))
-            tk.refresh()
+        if not tk.approach_and_close(ep, taker, path, approach, oid):
             retreat_to_home(tk, ep, taker)
             put_back(tk, ep, giver, oid)
             return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {taker.value} fingers missed {oid}")

@@ -110,6 +110,23 @@ class MotionToolkit:
         action()
         episode.execution_s += time.perf_counter() - t0
 
+    def approach_and_close(self, episode: Episode, arm: Arm, path: Sequence[Sequence[float]],
+                           approach: Sequence[Sequence[float]], object_id: str) -> bool:
+        """Go to the pre-grasp, approach slowly and close the fingers; whether they hold the object.
+
+        When they close on nothing the fingers are opened again and the knowledge base refreshed,
+        so the caller only has to say what failed.
+        """
+        sim = self.sim
+        self.execute(episode, arm, path)
+        self.execute(episode, arm, approach, slow=True)
+        self.timed(episode, lambda: sim.close_gripper(arm))
+        if sim.fingers_touch(arm, object_id):
+            return True
+        self.timed(episode, lambda: sim.open_gripper(arm))
+        self.refresh()
+        return False
+
 
 def acknowledge(status: AckStatus, task: Task, episode: Episode, message: str = "") -> Acknowledgement:
     return Acknowledgement(status=status, task=task, message=message, attempts=tuple(episode.attempts),

@@ -88,12 +88,7 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
     arm, oid, sim = task.arm, task.object_id, tk.sim
     o = tk.kb.obj(oid)
     tk.picked_from[oid] = (o.position[0], o.position[1], o.position[2] - o.spec.full_height / 2)
-    tk.execute(ep, arm, path)
-    tk.execute(ep, arm, approach, slow=True)
-    tk.timed(ep, lambda: sim.close_gripper(arm))
-    if not sim.fingers_touch(arm, oid):
-        tk.timed(ep, lambda: sim.open_gripper(arm))
-        tk.refresh()
+    if not tk.approach_and_close(ep, arm, path, approach, oid):
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the fingers closed on nothing: {oid} moved")
     sim.attach(arm, oid)
     tk.execute(ep, arm, lift, slow=True)
