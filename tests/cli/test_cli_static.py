@@ -199,3 +199,13 @@ def test_validate_does_not_import_the_simulator() -> None:
     )
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+def test_gui_without_a_display_is_refused_clearly(run, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
+    # pybullet's GUI client would exit() the process from C with no X server
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    result = run("plan", "--gui", "scenarios/target-free.yaml")
+    assert result.exit_code == 2
+    assert "--gui needs a display" in result.stderr
+    assert "Traceback" not in result.output

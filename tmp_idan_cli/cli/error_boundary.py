@@ -11,7 +11,7 @@ from typing import Any
 
 import click
 
-from tmp_idan_cli.errors import InputError
+from tmp_idan_cli.errors import InputError, TmpIdanError
 
 
 class ExitCode(IntEnum):
@@ -61,6 +61,9 @@ class BoundaryGroup(click.Group):
             return super().invoke(ctx)
         except InputError as error:
             print_problems(error)
+            ctx.exit(ExitCode.BAD_INPUT)
+        except TmpIdanError as error:  # deliberate, not about a file: a request that cannot be met here
+            click.echo(f"tmp-idan: {error}", err=True)
             ctx.exit(ExitCode.BAD_INPUT)
         except KeyboardInterrupt:
             click.echo("tmp-idan: interrupted", err=True)

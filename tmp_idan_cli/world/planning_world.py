@@ -8,12 +8,12 @@ from typing import Iterable, Iterator, Sequence
 
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.world import baxter_model as bm
+from tmp_idan_cli.world.client_queries import ClientQueries
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
 from tmp_idan_cli.world.scene_builder import SceneBodies, build_scene, create_object
 from tmp_idan_cli.world.specs import ObjectSpec, SceneSpec
 
 from tmp_idan_cli.world.transforms import Pose
-from tmp_idan_cli.world.client_queries import ClientQueries
 
 PENETRATION_TOLERANCE = 1e-3  # contacts shallower than this are resting contacts, not collisions
 HELD_MASS = 0.1  # two mass-0 bodies never report contacts: a carried object needs some mass

@@ -4,16 +4,17 @@ from __future__ import annotations
 
 import contextlib
 import math
+import os
 from typing import Sequence
 
+from tmp_idan_cli.errors import TmpIdanError
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.world import baxter_model as bm
+from tmp_idan_cli.world.client_queries import ClientQueries
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
 from tmp_idan_cli.world.scene_builder import SceneBodies, build_scene
 from tmp_idan_cli.world.specs import SceneSpec
-
 from tmp_idan_cli.world.transforms import Pose
-from tmp_idan_cli.world.client_queries import ClientQueries
 
 TIME_STEP = 1.0 / 240.0
 JOINT_SPEED = 1.0  # rad/s along a path: slow enough that position control tracks it closely
@@ -25,6 +26,14 @@ POSITION_GAIN = 0.3
 SETTLE_TOLERANCE = 2e-3  # rad
 
 
+class NoDisplayError(TmpIdanError):
+    """The PyBullet window was asked for on a machine without a screen."""
+
+
+def display_available() -> bool:
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
 class Simulation(ClientQueries):
     """A DIRECT (or GUI) client with a dynamic scene; Baxter loads with visuals only under GUI.
 
@@ -32,6 +41,10 @@ class Simulation(ClientQueries):
     """
 
     def __init__(self, scene: SceneSpec, *, gui: bool = False):
+        if gui and not display_available():
+            # pybullet's GUI client calls exit() from C when it finds no X server
+            raise NoDisplayError("--gui needs a display, and DISPLAY is not set: run without --gui "
+                                 "(headless), or under xvfb-run to record a virtual screen")
         self.p = p = import_pybullet()
         self.scene = scene
         with quiet():
