@@ -178,7 +178,7 @@ class _Run:
         self.first_choice = None
         candidates = self._feasible(g)
         while True:
-            hint = choice_hint(self.scene, self.executor) if self.strategy.uses_hint else ObjectChoiceHint()
+            hint = self._hint()
             chosen = next_optimal_state(candidates, g.excluded, self.strategy, hint)
             if chosen is None:
                 g.abandon()
@@ -204,6 +204,16 @@ class _Run:
             if kind is Terminal.FAILURE:
                 return _Outcome.FAILURE_TERMINAL
             candidates = self._feasible(g)
+
+    def _hint(self) -> ObjectChoiceHint:
+        """The blocker report for the ``blockers`` strategy: a geometric query (it plans a motion),
+        so it is timed as a scene query, not as task planning."""
+        if not self.strategy.uses_hint:
+            return ObjectChoiceHint()
+        start = time.perf_counter()
+        hint = choice_hint(self.scene, self.executor)
+        self.state.scene_timer.spent_s += time.perf_counter() - start
+        return hint
 
     def _feasible(self, g: AugmentedGraph) -> FeasibleSet:
         feasible = next_feasible_states(g, self.scene, self.state.scene_timer)
