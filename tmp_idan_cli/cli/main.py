@@ -20,6 +20,7 @@ COMMANDS: dict[str, str] = {
     "plan": "tmp_idan_cli.cli.commands.plan:plan",
     "trace": "tmp_idan_cli.cli.commands.plan:trace",
     "bench-engine": "tmp_idan_cli.cli.commands.bench_engine:bench_engine",
+    "bench": "tmp_idan_cli.cli.commands.bench:bench",
 }
 
 

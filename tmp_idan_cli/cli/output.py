@@ -19,6 +19,18 @@ def console(stderr: bool = False) -> Any:
     return Console(file=stream, highlight=False, soft_wrap=True)
 
 
+def progress_console() -> Any:
+    """A console on a duplicate of the real stderr, which the simulator's fd-level silencing leaves alone."""
+    from rich.console import Console
+
+    stream = click.get_text_stream("stderr")
+    try:
+        fd = stream.fileno()
+    except (AttributeError, OSError, ValueError):  # click's test runner: no real file behind it
+        return Console(file=stream, highlight=False)
+    return Console(file=os.fdopen(os.dup(fd), "w", buffering=1), highlight=False)
+
+
 def echo_json(data: Any) -> None:
     click.echo(json.dumps(data, indent=2, sort_keys=False))
 

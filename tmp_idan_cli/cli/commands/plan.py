@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import os
 import threading
 from typing import Any, Callable
 
 import click
 
 from tmp_idan_cli.cli.error_boundary import ExitCode, debug_enabled, debug_option, exit_with
-from tmp_idan_cli.cli.output import console, echo_json
+from tmp_idan_cli.cli.output import console, echo_json, progress_console
 from tmp_idan_cli.motion.planners import DEFAULT_PLANNER, PLANNERS
 
 
@@ -40,18 +39,6 @@ def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
     for option in reversed(options):
         f = option(f)
     return f
-
-
-def _progress_console() -> Any:
-    """A console on a duplicate of the real stderr, which the simulator's fd-level silencing leaves alone."""
-    from rich.console import Console
-
-    stream = click.get_text_stream("stderr")
-    try:
-        fd = stream.fileno()
-    except (AttributeError, OSError, ValueError):  # click's test runner: no real file behind it
-        return Console(file=stream, highlight=False)
-    return Console(file=os.fdopen(os.dup(fd), "w", buffering=1), highlight=False)
 
 
 class _Cancel:
@@ -123,7 +110,7 @@ def _run(options: dict[str, Any], *, traced: bool) -> None:
         report = _execute(scenario_file, plan_options, observer, cancel)
         _finish(report, as_json, render=not as_json)
         return
-    with LiveProgress(_progress_console(), scenario_file, plan_options.depth_limit) as progress:
+    with LiveProgress(progress_console(), scenario_file, plan_options.depth_limit) as progress:
         report = _execute(scenario_file, plan_options, progress, cancel)
     _finish(report, as_json, render=True)
 

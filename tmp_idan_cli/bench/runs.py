@@ -1,0 +1,79 @@
+"""Benchmarks: the sweep's runs — (object count, run index, selection) → a seeded clutter scenario.
+
+A run's seed is derived from ``--seed``, the object count and the run index alone, so the same
+sweep gives the same scenarios on any machine, in any order, on any executor.  The seed drives
+both the clutter generator (hence where the target lies, which the paper samples at random per
+run) and the planner's own random numbers (OMPL).  The scenario is ``scenarios/clutter-N.yaml``
+when it exists (its table, limits and clutter settings) and clutter-4's settings with N objects
+otherwise, with ``clutter.seed`` and ``seed`` replaced.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+from tmp_idan_cli.schema.scenario_loader import LoadedScenario
+
+TABLE_II_OBJECTS: tuple[int, ...] = (4, 8, 15, 20, 30, 42, 49, 64)
+RUNS_PER_COUNT = 3  # the paper: "for each object number, we perform the experiment 3 times"
+SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """Everything a worker needs to do one run; plain data, so it pickles to any executor."""
+
+    objects: int
+    run: int
+    seed: int
+    selection: str
+    pddl: bool = False  # also run the PDDL baseline on this scenario
+    pddl_depth: int = 1
+    scenarios_dir: str = str(SCENARIOS_DIR)
+
+    @property
+    def key(self) -> tuple[int, int, int, str]:
+        """Rows with the same key are the same run: a resumed sweep skips them."""
+        return (self.objects, self.run, self.seed, self.selection)
+
+
+def run_seed(base_seed: int, objects: int, run: int) -> int:
+    """A 31-bit seed from (base seed, count, run): stable across Python versions (unlike ``hash``)."""
+    return zlib.crc32(f"tmp-idan-bench:{base_seed}:{objects}:{run}".encode()) & 0x7FFFFFFF
+
+
+def sweep_runs(objects: Sequence[int], runs: int, base_seed: int, selections: Sequence[str],
+               pddl: bool = True, pddl_depth: int = 1) -> list[RunSpec]:
+    """All runs of a sweep; the PDDL baseline runs once per scenario, with the first selection."""
+    return [
+        RunSpec(n, r, run_seed(base_seed, n, r), sel, pddl=pddl and i == 0, pddl_depth=pddl_depth)
+        for n in objects for r in range(runs) for i, sel in enumerate(selections)
+    ]
+
+
+def base_file(objects: int, scenarios_dir: str | Path = SCENARIOS_DIR) -> Path:
+    shipped = Path(scenarios_dir) / f"clutter-{objects}.yaml"
+    return shipped if shipped.is_file() else Path(scenarios_dir) / "clutter-4.yaml"
+
+
+def load_run_scenario(spec: RunSpec) -> LoadedScenario:
+    """The run's scenario: the base file's settings, ``spec.objects`` objects, the run's seed."""
+    from tmp_idan_cli.schema.clutter import generate_clutter
+    from tmp_idan_cli.schema.scenario import Clutter, Selection
+    from tmp_idan_cli.schema.scenario_loader import load_scenario
+
+    loaded = load_scenario(str(base_file(spec.objects, spec.scenarios_dir)))
+    base = loaded.scenario
+    clutter = (base.clutter or Clutter(count=spec.objects)).model_copy(update={"count": spec.objects,
+                                                                               "seed": spec.seed})
+    # The generator raises TableFull for an impossible count; the sweep reports that run as failed.
+    generated = generate_clutter(clutter, spec.seed, base.table)
+    scenario = base.model_copy(update={
+        "seed": spec.seed, "clutter": clutter, "objects": generated.objects, "target": generated.target,
+        "selection": Selection(spec.selection),
+    })
+    return dataclasses.replace(loaded, scenario=scenario, path=f"clutter-{spec.objects} run {spec.run}")

@@ -1,0 +1,79 @@
+"""Benchmarks: the sweep — runs to do, skipping finished ones, executed, stored as each finishes.
+
+``run_sweep`` is the typed function behind ``tmp-idan bench``: the command only parses options and
+renders.  ``progress`` is called once with the number of runs to do, then once per finished run.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Protocol, Sequence
+
+from tmp_idan_cli.bench.executors import EXECUTORS
+from tmp_idan_cli.bench.runs import RunSpec, sweep_runs
+from tmp_idan_cli.bench.store import RowStore
+
+
+class SweepProgress(Protocol):
+    def start(self, total: int, skipped: int) -> None: ...
+
+    def finished(self, spec: RunSpec, row: dict[str, Any]) -> None: ...
+
+
+@dataclass(frozen=True)
+class SweepOptions:
+    objects: tuple[int, ...]
+    runs: int
+    seed: int
+    selections: tuple[str, ...]
+    out: Path
+    pddl: bool = True
+    pddl_depth: int = 1
+    workers: int = 1
+    executor: str = "process"
+    scheduler: str | None = None
+
+
+@dataclass
+class SweepResult:
+    rows: list[dict[str, Any]]  # every row in the output directory, the resumed ones included
+    ran: int  # runs executed now
+    skipped: int  # runs found finished in the output directory
+    wall_s: float  # this invocation's wall time
+    run_wall_s: list[float] = field(default_factory=list)  # per run executed now
+
+
+def plan_sweep(options: SweepOptions, store: RowStore) -> tuple[list[RunSpec], int]:
+    """The runs still to do and how many were already done."""
+    specs = sweep_runs(options.objects, options.runs, options.seed, options.selections,
+                       options.pddl, options.pddl_depth)
+    todo = [s for s in specs if not store.has(s.key)]
+    return todo, len(specs) - len(todo)
+
+
+def run_sweep(options: SweepOptions, progress: SweepProgress | None = None,
+              executor: Callable[..., Any] | None = None) -> SweepResult:
+    started = time.perf_counter()
+    store = RowStore(options.out)
+    todo, skipped = plan_sweep(options, store)
+    if progress is not None:
+        progress.start(len(todo), skipped)
+    run = executor or EXECUTORS[options.executor]
+    walls: list[float] = []
+    if todo:
+        # Largest scenes first: on several workers the longest runs do not end up last, alone.
+        ordered: Sequence[RunSpec] = sorted(todo, key=lambda s: -s.objects) if options.workers > 1 else todo
+        for spec, row in run(ordered, workers=options.workers, scheduler=options.scheduler):
+            store.add(row)
+            walls.append(float(row.get("wall_s", 0.0)))
+            if progress is not None:
+                progress.finished(spec, row)
+    return SweepResult(store.ordered(), len(todo), skipped, time.perf_counter() - started, walls)
+
+
+def selected_rows(rows: list[dict[str, Any]], options: SweepOptions) -> list[dict[str, Any]]:
+    """The rows of this sweep's runs (the output directory may hold other sweeps' rows too)."""
+    keys = {s.key for s in sweep_runs(options.objects, options.runs, options.seed, options.selections)}
+    return [r for r in rows if (r["objects"], r["run"], r["seed"], r["selection"]) in keys]

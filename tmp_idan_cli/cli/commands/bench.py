@@ -1,0 +1,116 @@
+"""CLI layer: ``tmp-idan bench`` — the paper's Table II sweep, Table I, Fig. 3 and a PDDL baseline."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import click
+
+from tmp_idan_cli.cli.error_boundary import debug_option
+from tmp_idan_cli.cli.output import console
+
+_SELECTIONS = ("paper", "blockers")
+_DEFAULT_OBJECTS = "4,8,15,20,30,42,49,64"  # Table II's counts (bench/runs.py: TABLE_II_OBJECTS)
+
+
+def _ints(ctx: click.Context, param: click.Parameter, value: str) -> tuple[int, ...]:
+    try:
+        counts = tuple(int(v) for v in value.split(",") if v.strip())
+    except ValueError:
+        raise click.BadParameter("expected object counts separated by commas, e.g. 4,8,15") from None
+    if not counts or any(n < 1 for n in counts):
+        raise click.BadParameter("expected positive object counts, e.g. 4,8,15")
+    return tuple(dict.fromkeys(counts))
+
+
+def _selections(ctx: click.Context, param: click.Parameter, value: str) -> tuple[str, ...]:
+    names = _SELECTIONS if value == "both" else tuple(v.strip() for v in value.split(",") if v.strip())
+    unknown = [n for n in names if n not in _SELECTIONS]
+    if unknown or not names:
+        raise click.BadParameter(f"expected {', '.join(_SELECTIONS)}, a comma list of them, or 'both'")
+    return tuple(dict.fromkeys(names))
+
+
+class _Progress:
+    """A rich progress bar across runs, on the real stderr (the simulator's silencing leaves it alone)."""
+
+    def __init__(self, live: Any):
+        self.live = live
+        self.task: Any = None
+
+    def start(self, total: int, skipped: int) -> None:
+        done = f" ({skipped} finished earlier, skipped)" if skipped else ""
+        self.task = self.live.add_task(f"runs{done}", total=total)
+
+    def finished(self, spec: Any, row: dict[str, Any]) -> None:
+        verdict = row.get("status", "?")
+        self.live.console.print(
+            f"{spec.objects:>3} objects, run {spec.run}, {spec.selection}: {verdict}, d = {row.get('d', '—')}, "
+            f"{row.get('objects_rearranged', '—')} re-arranged, {row.get('wall_s', 0):.1f} s"
+        )
+        self.live.advance(self.task)
+
+
+@click.command()
+@click.option("--objects", default=_DEFAULT_OBJECTS, show_default=True, callback=_ints,
+              help="Object counts to sweep, comma-separated (Table II's by default).")
+@click.option("--runs", type=click.IntRange(1), default=3, show_default=True,
+              help="Runs per object count; each run has its own seed, hence its own target location.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Base seed: a run's seed derives from it, "
+              "the object count and the run index.")
+@click.option("--selection", default="paper", show_default=True, callback=_selections,
+              help="Object choice: paper, blockers, or 'both' to compare them on the same scenarios.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=Path("bench-out"),
+              show_default=True, help="Directory for runs.csv, runs.json and the plots; a re-run resumes it.")
+@click.option("--pddl/--no-pddl", default=True, show_default=True,
+              help="Also solve each scenario with Fast Downward, replanning after every action.")
+@click.option("--pddl-depth", type=click.IntRange(0, 3), default=1, show_default=True,
+              help="Levels of blocking relations asked of the geometry for the PDDL problem.")
+@click.option("--workers", type=click.IntRange(1), default=1, show_default=True, help="Runs in parallel.")
+@click.option("--executor", type=click.Choice(["process", "dask"]), default="process", show_default=True,
+              help="Local worker processes, or a Dask distributed cluster.")
+@click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address (default: a LocalCluster).")
+@debug_option
+def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], out_dir: Path, pddl: bool,
+          pddl_depth: int, workers: int, executor: str, scheduler: str | None) -> None:
+    """Sweep object counts × runs and report the paper's Tables I and II and Fig. 3.
+
+    Each run retrieves a target from generated clutter (the shipped scenarios/clutter-N.yaml
+    settings, a seed per run) in its own worker process. One row per run goes to DIR/runs.csv and
+    DIR/runs.json as soon as it finishes; an interrupted sweep keeps them and the same command
+    resumes it. Prints Table II beside the paper's values, Table I per graph, the Fast Downward
+    baseline and the targets, and writes Fig. 3's histograms and the TP-vs-depth fit as PNG.
+
+    \b
+    Examples:
+      tmp-idan bench --objects 4,8,15 --runs 1 --out bench-small
+      tmp-idan bench --selection both --workers 2
+      tmp-idan bench --executor dask --scheduler tcp://10.0.0.5:8786
+    """
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from tmp_idan_cli.bench.plots import write_plots
+    from tmp_idan_cli.bench.sweep import SweepOptions, run_sweep, selected_rows
+    from tmp_idan_cli.bench.tables import render_all
+    from tmp_idan_cli.cli.output import progress_console
+
+    if scheduler is not None and executor != "dask":
+        raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
+    options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler)
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    try:
+        with Progress(*columns, console=progress_console()) as live:
+            result = run_sweep(options, _Progress(live))
+    except KeyboardInterrupt:
+        click.echo(f"tmp-idan: sweep interrupted; finished runs are kept in {out_dir}/runs.json — "
+                   "run the same command again to resume", err=True)
+        raise
+    rows = selected_rows(result.rows, options)
+    out = console()
+    if not out.is_terminal:  # piped or captured: room for the tables' columns, no wrapped digits
+        out.width = max(out.width, 160)
+    render_all(out, rows, result.wall_s if result.skipped == 0 else None)
+    plots = write_plots(rows, out_dir, selection[0])
+    out.print(f"{result.ran} runs in {result.wall_s:.1f} s ({result.skipped} resumed); rows in {out_dir}/runs.csv "
+              f"and runs.json; plots: {', '.join(p.name for p in plots) or 'none'}")
