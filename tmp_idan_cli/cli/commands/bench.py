@@ -86,7 +86,7 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
     Examples:
       tmp-idan bench --objects 4,8,15 --runs 1 --out bench-small
       tmp-idan bench --selection both --workers 2
-      tmp-idan bench --executor dask --scheduler tcp://10.0.0.5:8786
+      tmp-idan bench --executor dask --scheduler tcp://scheduler-host:8786
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
