@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -15,7 +16,7 @@ def console(stderr: bool = False) -> Any:
     """A rich console bound to click's current streams, so CliRunner captures it too."""
     from rich.console import Console
 
-    stream = click.get_text_stream("stderr" if stderr else "stdout")
+    stream = sys.stderr if stderr else sys.stdout  # swapped by click's test runner too
     return Console(file=stream, highlight=False, soft_wrap=True)
 
 
@@ -23,7 +24,7 @@ def progress_console() -> Any:
     """A console on a duplicate of the real stderr, which the simulator's fd-level silencing leaves alone."""
     from rich.console import Console
 
-    stream = click.get_text_stream("stderr")
+    stream = sys.stderr
     try:
         fd = stream.fileno()
     except (AttributeError, OSError, ValueError):  # click's test runner: no real file behind it
