@@ -209,3 +209,42 @@ def test_gui_without_a_display_is_refused_clearly(run, monkeypatch: pytest.Monke
     assert result.exit_code == 2
     assert "--gui needs a display" in result.stderr
     assert "Traceback" not in result.output
+
+
+def test_convert_into_a_missing_folder_is_bad_input(run, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    result = run("convert", str(SHARED / "tmp-idan-clutter.txt"), "-o", str(tmp_path / "missing" / "x.yaml"))
+    assert result.exit_code == 2
+    assert "cannot write" in result.stderr and "Traceback" not in result.output
+
+
+def test_converted_file_gets_the_usual_permissions(run, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    import os
+    import stat
+
+    out = tmp_path / "clutter.yaml"
+    assert run("convert", str(SHARED / "tmp-idan-clutter.txt"), "-o", str(out)).exit_code == 0
+    umask = os.umask(0)
+    os.umask(umask)
+    assert stat.S_IMODE(out.stat().st_mode) == 0o666 & ~umask
+
+
+def test_a_closed_pipe_is_not_a_bug(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    from tmp_idan_cli.bench.engine import generated_domain
+    from tmp_idan_cli.schema.domain_writer import domain_to_yaml
+
+    big = tmp_path / "big.yaml"  # its solution prints far more than a pipe buffers
+    big.write_text(domain_to_yaml(generated_domain(3_000, seed=1)))
+    code = f"from tmp_idan_cli.cli.main import main\nmain(['solve', {str(big)!r}])"
+    errors = tmp_path / "stderr.txt"  # a file, not a pipe: the domain's warnings must not block it
+    with errors.open("wb") as err_file:
+        proc = subprocess.Popen([sys.executable, "-c", code], cwd=ROOT, stdout=subprocess.PIPE, stderr=err_file)
+        assert proc.stdout is not None
+        assert proc.stdout.readline()
+        proc.stdout.close()  # the reader goes away, as `| head -1` does
+        proc.wait(timeout=120)
+    err = errors.read_bytes()
+    assert proc.returncode == 0, err[-2000:]
+    assert b"internal error" not in err and b"Traceback" not in err

@@ -15,7 +15,7 @@ import json
 from pathlib import Path
 from typing import Any, Iterable
 
-from tmp_idan_cli.cli.output import write_atomically
+from tmp_idan_cli.files import write_atomically
 
 JSON_NAME = "runs.json"
 CSV_NAME = "runs.csv"

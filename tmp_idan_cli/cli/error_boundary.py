@@ -6,6 +6,8 @@ no traceback, Ctrl-C exits 130, anything unexpected is reported briefly with a p
 
 from __future__ import annotations
 
+import os
+import sys
 from enum import IntEnum
 from typing import Any
 
@@ -68,6 +70,11 @@ class BoundaryGroup(click.Group):
         except KeyboardInterrupt:
             click.echo("tmp-idan: interrupted", err=True)
             ctx.exit(ExitCode.INTERRUPTED)
+        except BrokenPipeError:
+            # the reader went away (`| head`): not a failure of ours; keep Python from complaining
+            # again when it flushes stdout at exit
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            ctx.exit(ExitCode.DONE)
         except (click.exceptions.Exit, click.ClickException, click.exceptions.Abort):
             raise
         except Exception as error:  # the boundary: anything else is a bug to report

@@ -1,29 +1,39 @@
-"""CLI layer: where results go — rich for people, JSON for programs, files written atomically."""
+"""CLI layer: where results go — rich for people, JSON for programs, progress on the real stderr."""
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import sys
-import tempfile
-from pathlib import Path
 from typing import Any
 
 import click
 
 
-def console(stderr: bool = False) -> Any:
-    """A rich console bound to click's current streams, so CliRunner captures it too."""
+@functools.lru_cache(maxsize=1)
+def _console_class() -> Any:
     from rich.console import Console
 
+    class PipeSafeConsole(Console):
+        """Rich answers a closed pipe with exit status 1, which here means "not solved"; let the
+        error boundary end such a run quietly instead."""
+
+        def on_broken_pipe(self) -> None:
+            raise BrokenPipeError
+
+    return PipeSafeConsole
+
+
+def console(stderr: bool = False) -> Any:
+    """A rich console bound to click's current streams, so CliRunner captures it too."""
     stream = sys.stderr if stderr else sys.stdout  # swapped by click's test runner too
-    return Console(file=stream, highlight=False, soft_wrap=True)
+    return _console_class()(file=stream, highlight=False, soft_wrap=True)
 
 
 def progress_console() -> Any:
     """A console on a duplicate of the real stderr, which the simulator's fd-level silencing leaves alone."""
-    from rich.console import Console
-
+    Console = _console_class()
     stream = sys.stderr
     try:
         fd = stream.fileno()
@@ -34,16 +44,3 @@ def progress_console() -> Any:
 
 def echo_json(data: Any) -> None:
     click.echo(json.dumps(data, indent=2, sort_keys=False))
-
-
-def write_atomically(path: Path, text: str) -> None:
-    """Write all of ``text`` or nothing: a crash or Ctrl-C never leaves half a file behind."""
-    path = Path(path)
-    fd, tmp_name = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp_name, path)
-    except BaseException:
-        Path(tmp_name).unlink(missing_ok=True)
-        raise

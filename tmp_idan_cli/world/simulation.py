@@ -14,7 +14,6 @@ from tmp_idan_cli.world.client_queries import ClientQueries
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
 from tmp_idan_cli.world.scene_builder import SceneBodies, build_scene
 from tmp_idan_cli.world.specs import SceneSpec
-from tmp_idan_cli.world.transforms import Pose
 
 TIME_STEP = 1.0 / 240.0
 JOINT_SPEED = 1.0  # rad/s along a path: slow enough that position control tracks it closely

@@ -8,7 +8,7 @@ import click
 
 from tmp_idan_cli.cli.commands.graph_input import echo_warnings
 from tmp_idan_cli.cli.error_boundary import debug_option
-from tmp_idan_cli.cli.output import write_atomically
+from tmp_idan_cli.files import write_atomically
 
 
 @click.command()
