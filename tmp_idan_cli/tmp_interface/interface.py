@@ -36,12 +36,20 @@ class TmpInterface:
                  cancel: Callable[[], bool] | None = None):
         self.scene: SceneSpec = scenario if isinstance(scenario, SceneSpec) else scene_spec(scenario)
         self.sim = Simulation(self.scene, gui=gui)
-        self.world = PlanningWorld(self.scene)
-        self.perception = ScenePerception(self.sim, self.scene)
-        self.knowledge = KnowledgeBase(self.perception, self.scene.target, reach_test=self._reach_test)
-        self.toolkit = MotionToolkit(self.world, self.sim, self.knowledge, planner=planner, limits=self.scene.limits,
-                                     seed=self.scene.seed, cancel=cancel)
-        self.knowledge.sync(self.world)
+        try:
+            self.world = PlanningWorld(self.scene)
+        except BaseException:
+            self.sim.close()  # a failed set-up must not leave a physics client behind
+            raise
+        try:
+            self.perception = ScenePerception(self.sim, self.scene)
+            self.knowledge = KnowledgeBase(self.perception, self.scene.target, reach_test=self._reach_test)
+            self.toolkit = MotionToolkit(self.world, self.sim, self.knowledge, planner=planner,
+                                         limits=self.scene.limits, seed=self.scene.seed, cancel=cancel)
+            self.knowledge.sync(self.world)
+        except BaseException:
+            self.close()
+            raise
         self._blockers_cache: tuple[tuple[object, ...], list[str]] | None = None
 
     def __enter__(self) -> TmpInterface:
@@ -51,8 +59,10 @@ class TmpInterface:
         self.close()
 
     def close(self) -> None:
-        self.world.close()
-        self.sim.close()
+        try:
+            self.world.close()
+        finally:
+            self.sim.close()
 
     # ----- TaskExecutor ------------------------------------------------------------------------------
     def execute(self, task: Task) -> Acknowledgement:
