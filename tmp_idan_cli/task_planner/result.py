@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from enum import Enum
 from typing import Any
 
+from tmp_idan_cli.andor.augmented import GraphStatus
 from tmp_idan_cli.andor.network import GraphNetwork
 from tmp_idan_cli.schema.domain import Arm
 
@@ -74,8 +75,19 @@ class PlanResult:
 
     @property
     def rearranged(self) -> tuple[MovedObject, ...]:
-        """The moved objects other than the target: the re-arrangements the clutter required."""
-        return tuple(m for m in self.moved if m.object_id != self.target)
+        """The re-arrangements the clutter required: objects other than the target whose graph
+        ended at a failure terminal (the object reached storage), each once.
+
+        ``moved`` is the full log; it also holds objects that were picked and then put back when a
+        later task of their graph failed, which re-arranged nothing.
+        """
+        graphs = self.network.graphs
+        done: dict[str, MovedObject] = {}
+        for m in self.moved:
+            ended_stored = m.graph < len(graphs) and graphs[m.graph].status is GraphStatus.FAILED
+            if m.object_id != self.target and ended_stored and m.object_id not in done:
+                done[m.object_id] = m
+        return tuple(done.values())
 
     def to_json(self) -> dict[str, Any]:
         return {

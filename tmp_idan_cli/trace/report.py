@@ -111,7 +111,7 @@ def render_summary(console: Any, report: RunReport) -> None:
         ("objects re-arranged", str(len(report.rearranged))),
         ("task planning (s)", f"{r.task_planning_s:.4f}"),
         ("  per graph (ms)", f"{1000 * r.task_planning_s / r.depth:.3f}" if r.depth else "-"),
-        ("knowledge-base queries (s)", f"{c.scene_query_s:.3f}"),
+        ("knowledge-base and blocker queries (s)", f"{c.scene_query_s:.3f}"),
         ("motion planning (s)", f"{c.motion_planning_s:.3f}"),
         ("motion-planning attempts", str(c.motion_attempts)),
         ("motion executions", str(c.executions)),
