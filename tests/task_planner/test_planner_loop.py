@@ -226,3 +226,33 @@ def test_the_loop_follows_another_domain_with_logical_steps() -> None:
     assert chosen[4:] == ["place_object", "observe_graspable", "observe_gripper_empty", "pick_object", "place_target"]
     assert result.network.graphs[1].achieved_nodes() == (
         "graspable", "gripper_empty", "object_picked", "target_placed", "CURRENT_CONFIGURATION#1")
+
+
+class _NothingMovedExecutor(ScriptedExecutor):
+    """Reports execution failures as a skill does when a precondition fails: nothing executed."""
+
+    def execute(self, task):  # type: ignore[no-untyped-def]
+        ack = super().execute(task)
+        if ack.status is EXEC_FAILED:
+            from dataclasses import replace
+
+            return replace(ack, executions=0, execution_s=0.0)
+        return ack
+
+
+def test_an_execution_failure_that_moved_nothing_chooses_again_instead_of_growing() -> None:
+    script = [("pick", "red", "left", EXEC_FAILED),  # e.g. the left hand still holds something
+              ("pick", "red", "right", OK), ("handover", "red", "right", OK), ("place", "red", "left", OK)]
+    scene = TableScene("red", _terms("b1"))
+    result = run_plan(clutter_domain(), scene, _NothingMovedExecutor(scene, script))
+    assert result.solved and result.depth == 1
+    assert ("pick_target_left", "red") in result.network.graphs[0].excluded
+
+
+def test_an_execution_failure_after_moving_grows_a_graph_on_the_same_configuration() -> None:
+    script = [("pick", "red", "left", EXEC_FAILED),  # the grasp slipped: the robot did move
+              ("pick", "red", "left", OK), ("place", "red", "left", OK)]
+    scene = TableScene("red", _terms("b1"))
+    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script))
+    assert result.solved and result.depth == 2
+    assert [t.reason for t in result.network.transitions] == [R.EXECUTION_FAILURE]

@@ -33,7 +33,7 @@ from tmp_idan_cli.schema.domain import Domain, Terminal
 from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.task_planner.feasible import Candidate, FeasibleSet, next_feasible_states
 from tmp_idan_cli.task_planner.optimal import next_optimal_state
-from tmp_idan_cli.task_planner.protocol import AckStatus, ObjectChoiceHint, SceneView, Task, TaskExecutor
+from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, ObjectChoiceHint, SceneView, Task, TaskExecutor
 from tmp_idan_cli.task_planner.result import PlanResult, PlanStatus
 from tmp_idan_cli.task_planner.run_state import RunState, target_arms
 from tmp_idan_cli.task_planner.selection import choice_hint, get_strategy
@@ -99,6 +99,7 @@ class _Run:
         # (hyper-arc, object) → the candidate that led a graph into a dead end; see _remember_dead_end
         self.dead_ends: dict[tuple[str, str | None], Candidate] = {}
         self.first_choice: Candidate | None = None  # the current graph's first successful choice
+        self.last_ack: Acknowledgement | None = None
 
     def run(self) -> PlanResult:
         state = self.state
@@ -189,9 +190,18 @@ class _Run:
             if status is None:
                 return _Outcome.INTERRUPTED
             if status is AckStatus.EXECUTION_FAILED:
+                if self.last_ack is not None and self.last_ack.executions == 0 and not g.progress:
+                    # Nothing moved (a precondition failed, say a hand still holds something): a
+                    # new graph on this same configuration would only repeat it, so choose again.
+                    g.exclude(chosen.hyper_arc, chosen.object_id)
+                    self.state.emit(ev.CandidateExcluded(g.index, chosen, status.value))
+                    continue
                 g.abandon()
                 return _Outcome.EXECUTION_FAILURE
             if status is not AckStatus.SUCCESS:
+                if self.cancel():  # a query cut short by Ctrl-C says nothing about the geometry
+                    g.abandon()
+                    return _Outcome.INTERRUPTED
                 g.exclude(chosen.hyper_arc, chosen.object_id)
                 self.state.emit(ev.CandidateExcluded(g.index, chosen, status.value))
                 continue  # Algorithm 1: "Go to NextOptimalState" on the same feasible states
@@ -234,6 +244,7 @@ class _Run:
             self.state.emit(ev.TaskSent(g.index, task, arc.id, step, len(tasks)))
             with self.state.clock.paused():
                 ack = self.executor.execute(task)
+            self.last_ack = ack
             self.state.count_ack(g.index, ack)
             self.state.emit(ev.Acknowledged(g.index, ack))
             if not ack.ok:
