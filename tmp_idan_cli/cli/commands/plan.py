@@ -104,6 +104,9 @@ def _run(options: dict[str, Any], *, traced: bool) -> None:
 
     scenario_file, as_json = options.pop("scenario_file"), options.pop("as_json")
     plan_options = PlanOptions(**options)
+    if not PLANNERS[plan_options.planner].reproducible:
+        click.echo(f"tmp-idan: warning: {plan_options.planner} depends on thread timing; the same seed "
+                   "may not give the same plan (RRTConnect does)", err=True)
     cancel = _Cancel()
     if traced:
         observer = None if as_json else TraceRenderer(console())
