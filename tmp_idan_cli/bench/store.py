@@ -24,7 +24,7 @@ CSV_NAME = "runs.csv"
 CSV_COLUMNS: tuple[str, ...] = (
     "objects", "run", "seed", "selection", "target", "solved", "status", "d", "objects_rearranged",
     "rearranged", "tp_s", "tp_search_s", "tp_geometry_s", "scene_query_s", "tp_graph_median_ms",
-    "tp_graph_geometry_median_ms",
+    "tp_graph_with_geometry_median_ms",
     "mp_s", "mp_attempts", "mp_attempt_median_ms", "executions", "execution_s", "wall_s", "peak_rss_mb",
     "pddl_status", "pddl_steps", "pddl_search_s", "pddl_translate_s", "pddl_total_s",
     "pddl_step_search_median_ms", "pddl_step_total_median_ms", "pddl_objects_removed", "pddl_removed",

@@ -36,7 +36,7 @@ def check_targets(rows: Iterable[dict[str, Any]], sweep_wall_s: float | None = N
     out: list[Target] = []
 
     graph = s.median(s.column(paper_rows, "tp_graph_median_ms"))
-    engine = s.median(s.column(paper_rows, "tp_graph_geometry_median_ms"))
+    engine = s.median(s.column(paper_rows, "tp_graph_with_geometry_median_ms"))
     out.append(Target("task planning per graph (median)", "≤ 0.1 ms", _fmt(graph, "ms"),
                       None if graph is None else graph <= 0.1,
                       f"AND/OR graph work; with the reach tests and blocker queries: {_fmt(engine, 'ms')}"))

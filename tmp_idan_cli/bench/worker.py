@@ -77,7 +77,7 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
         "scene_query_s": getattr(c, "scene_query_s", None),
         # per graph, measured (event gaps), not TP total / d
         "tp_graph_median_ms": median_ms(search),
-        "tp_graph_geometry_median_ms": median_ms(engine),
+        "tp_graph_with_geometry_median_ms": median_ms(engine),
         "mp_s": c.motion_planning_s,
         "mp_attempts": c.motion_attempts,
         "mp_attempt_median_ms": median_ms(timeline.attempt_s),
