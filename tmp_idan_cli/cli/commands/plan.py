@@ -54,12 +54,15 @@ class _Cancel:
 def _execute(scenario_file: str, options: Any, observer: Any, cancel: _Cancel) -> Any:
     from tmp_idan_cli.planning import plan_scenario
     from tmp_idan_cli.schema.scenario_loader import load_scenario
+    from tmp_idan_cli.trace.progress import LiveProgress
     from tmp_idan_cli.world.quiet import set_debug
 
     set_debug(debug_enabled())
     loaded = load_scenario(scenario_file)
     for warning in loaded.warnings:
         click.echo(str(warning), err=True)
+    if isinstance(observer, LiveProgress):  # show the limit in force, the file's unless overridden
+        observer.depth_limit = options.depth_limit or loaded.scenario.limits.depth
     import signal
 
     previous = signal.getsignal(signal.SIGINT)
