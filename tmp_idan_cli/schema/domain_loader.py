@@ -9,13 +9,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pydantic import ValidationError
-
-from tmp_idan_cli.errors import Problem, SchemaError, SemanticError
+from tmp_idan_cli.errors import Problem, SemanticError
 from tmp_idan_cli.schema.domain import Domain
 from tmp_idan_cli.schema.domain_checks import check_domain
-from tmp_idan_cli.schema.problems import Collector, duplicate_problems
-from tmp_idan_cli.schema.pydantic_problems import validation_problems
+from tmp_idan_cli.schema.pydantic_problems import start_document, validate_document
 from tmp_idan_cli.schema.yaml_positions import YamlDocument, load_yaml, parse_yaml
 
 
@@ -30,17 +27,8 @@ class LoadedDomain:
 
 def domain_from_document(doc: YamlDocument, *, goal_required: bool = True) -> LoadedDomain:
     """Validate parsed YAML as a domain; raises ``SchemaError``/``SemanticError`` with every problem."""
-    found = Collector()
-    found.add(SemanticError, duplicate_problems(doc))
-    if not isinstance(doc.data, dict):
-        found.add(SchemaError, [doc.problem((), "a domain file must be a mapping (name, nodes, hyper_arcs)")])
-        found.raise_if_errors()
-    try:
-        domain = Domain.model_validate(doc.data)
-    except ValidationError as exc:
-        found.add(SchemaError, validation_problems(exc, doc, Domain))
-        found.raise_if_errors()
-        raise AssertionError("unreachable") from exc
+    found = start_document(doc, "a domain file must be a mapping (name, nodes, hyper_arcs)")
+    domain = validate_document(doc, Domain, found)
     found.add(SemanticError, check_domain(domain, doc, goal_required=goal_required))
     found.raise_if_errors()
     return LoadedDomain(domain, doc.file, found.sorted_warnings())

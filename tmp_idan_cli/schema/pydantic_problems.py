@@ -3,7 +3,8 @@
 A pydantic ``loc`` is walked against the loaded data: parts that do not exist in the data are union
 tags (``number``, ``cost``, ``str-enum[Place]``) and are dropped, ``[key]`` means the error is about a
 mapping key.  Messages are rewritten into the project's short forms (``unknown key 'colour'``,
-``expected a number``, ``must be ≥ 0``); enum errors list the allowed values.
+``expected a number``, ``must be ≥ 0``); enum errors list the allowed values.  Every loader
+starts and validates its document through ``start_document`` and ``validate_document``.
 """
 
 from __future__ import annotations
@@ -12,11 +13,12 @@ import difflib
 import re
 from dataclasses import dataclass
 from functools import cache
-from typing import Any, get_args
+from typing import Any, TypeVar, get_args
 
 from pydantic import BaseModel, ValidationError
 
-from tmp_idan_cli.errors import Problem
+from tmp_idan_cli.errors import Problem, SchemaError, SemanticError
+from tmp_idan_cli.schema.problems import Collector, duplicate_problems
 from tmp_idan_cli.schema.yaml_positions import KeyPath, YamlDocument
 
 _TYPE_WORDS = {
@@ -183,3 +185,27 @@ def validation_problems(exc: ValidationError, doc: YamlDocument,
             message += f" (expected one of: {', '.join(found.expected)})"
         problems.append(doc.problem(found.path, message, at_key=found.at_key))
     return problems
+
+
+M = TypeVar("M", bound=BaseModel)
+
+
+def start_document(doc: YamlDocument, not_a_mapping: str) -> Collector:
+    """A collector holding the document's duplicate keys; raises ``not_a_mapping`` at once unless
+    the document is a mapping (nothing else can be checked then)."""
+    found = Collector()
+    found.add(SemanticError, duplicate_problems(doc))
+    if not isinstance(doc.data, dict):
+        found.add(SchemaError, [doc.problem((), not_a_mapping)])
+        found.raise_if_errors()
+    return found
+
+
+def validate_document(doc: YamlDocument, model: type[M], found: Collector) -> M:
+    """The document as ``model``; on schema errors raises them with everything found so far."""
+    try:
+        return model.model_validate(doc.data)
+    except ValidationError as exc:
+        found.add(SchemaError, validation_problems(exc, doc, model))
+        found.raise_if_errors()
+        raise AssertionError("unreachable: schema errors were just added") from exc

@@ -13,13 +13,11 @@ import difflib
 import os
 from dataclasses import dataclass
 
-from pydantic import ValidationError
-
 from tmp_idan_cli.errors import FileMissingError, InputError, Problem, SchemaError, SemanticError, Severity
 from tmp_idan_cli.schema.clutter import TableFull, generate_clutter
 from tmp_idan_cli.schema.domain_loader import LoadedDomain, load_domain
-from tmp_idan_cli.schema.problems import Collector, duplicate_problems
-from tmp_idan_cli.schema.pydantic_problems import validation_problems
+from tmp_idan_cli.schema.problems import Collector
+from tmp_idan_cli.schema.pydantic_problems import start_document, validate_document
 from tmp_idan_cli.schema.scenario import (
     MAX_GRASP_WIDTH,
     OVERLAP_CLEARANCE,
@@ -178,18 +176,9 @@ def _from_clutter(spec: ScenarioFile, doc: YamlDocument, found: Collector) -> Sc
 
 def scenario_from_document(doc: YamlDocument) -> LoadedScenario:
     """Validate parsed YAML as a scenario; raises an ``InputError`` subclass with every problem."""
-    found = Collector()
-    found.add(SemanticError, duplicate_problems(doc))
-    if not isinstance(doc.data, dict):
-        found.add(SchemaError, [doc.problem((), "a scenario file must be a mapping (domain, target, objects)")])
-        found.raise_if_errors()
+    found = start_document(doc, "a scenario file must be a mapping (domain, target, objects)")
     domain = _load_referenced_domain(doc, found)
-    try:
-        spec = ScenarioFile.model_validate(doc.data)
-    except ValidationError as exc:
-        found.add(SchemaError, validation_problems(exc, doc, ScenarioFile))
-        found.raise_if_errors()
-        raise AssertionError("unreachable") from exc
+    spec = validate_document(doc, ScenarioFile, found)
     found.add(SemanticError, _region_problems(spec, doc))
     scenario = _materialise(spec, doc, found)
     found.raise_if_errors()
