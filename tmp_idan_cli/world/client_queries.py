@@ -29,3 +29,10 @@ class ClientQueries:
     def object_pose(self, object_id: str) -> Pose:
         pos, orn = self.p.getBasePositionAndOrientation(self.bodies.objects[object_id], physicsClientId=self.client)
         return tuple(pos), tuple(orn)  # type: ignore[return-value]
+
+    def object_in_gripper_frame(self, arm: Arm, object_id: str) -> Pose:
+        """The object's pose in the gripper frame as things stand (what a grasp holds fixed)."""
+        g_pos, g_orn = self.gripper_pose(arm)
+        inv = self.p.invertTransform(g_pos, g_orn)
+        rel = self.p.multiplyTransforms(inv[0], inv[1], *self.object_pose(object_id))
+        return tuple(rel[0]), tuple(rel[1])  # type: ignore[return-value]

@@ -117,10 +117,7 @@ class PlanningWorld(ClientQueries):
         p, c = self.p, self.client
         self.detach(arm)
         body = self.bodies.objects[object_id]
-        g_pos, g_orn = self.gripper_pose(arm)
-        inv = p.invertTransform(g_pos, g_orn)
-        rel = p.multiplyTransforms(inv[0], inv[1], *self.object_pose(object_id))
-        self._held[arm] = _Held(object_id, body, (tuple(rel[0]), tuple(rel[1])))  # type: ignore[arg-type]
+        self._held[arm] = _Held(object_id, body, self.object_in_gripper_frame(arm, object_id))
         p.changeDynamics(body, -1, mass=HELD_MASS, physicsClientId=c)
         for link in self.ix.hand_links(arm):
             p.setCollisionFilterPair(self.robot, body, link, -1, 0, physicsClientId=c)

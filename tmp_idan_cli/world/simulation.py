@@ -144,9 +144,7 @@ class Simulation(ClientQueries):
         p, c = self.p, self.client
         self.release_constraint(arm)
         body = self.bodies.objects[object_id]
-        g_pos, g_orn = self.gripper_pose(arm)
-        inv = p.invertTransform(g_pos, g_orn)
-        rel_pos, rel_orn = p.multiplyTransforms(inv[0], inv[1], *self.object_pose(object_id))
+        rel_pos, rel_orn = self.object_in_gripper_frame(arm, object_id)
         cid = p.createConstraint(self.robot, self.ix.gripper_link(arm), body, -1, p.JOINT_FIXED, [0, 0, 0],
                                  rel_pos, [0, 0, 0], parentFrameOrientation=rel_orn, physicsClientId=c)
         p.changeConstraint(cid, maxForce=500, physicsClientId=c)
