@@ -39,8 +39,20 @@ class Region(_Frozen):
         return self.center[1] - self.size[1] / 2, self.center[1] + self.size[1] / 2
 
 
+class Table(Region):
+    """The table top; ``ceiling`` puts a shelf board over all of it (side grasps only beneath it)."""
+
+    ceiling: Annotated[float, Field(strict=True, gt=0, le=1.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="height of the shelf board's underside above the table top, metres "
+        "(0 < ceiling ≤ 1); null: an open table")
+
+    @property
+    def board_bottom(self) -> float | None:
+        return None if self.ceiling is None else self.height + self.ceiling
+
+
 # The table: top at z = -0.10, front edge at x = 0.45 (clears the pedestal), x 0.45..0.80, |y| ≤ 0.45.
-DEFAULT_TABLE = Region(center=(0.625, 0.0), size=(0.35, 0.90), height=-0.10)
+DEFAULT_TABLE = Table(center=(0.625, 0.0), size=(0.35, 0.90), height=-0.10)
 # Objects stand at least this far behind the table's front edge: x 0.50..0.80 is the usable area
 # both arms are known to reach well (docs: /work/shared/notes/baxter-pybullet-ompl.md).
 USABLE_FRONT_MARGIN = 0.05
@@ -56,6 +68,16 @@ DEFAULT_GOAL = Region(center=(0.55, 0.58), size=(0.20, 0.20), height=-0.10)
 MAX_GRASP_WIDTH = 0.040
 # Objects closer than this are reported as overlapping (contact margins, settling in simulation).
 OVERLAP_CLEARANCE = 0.002
+# Under a shelf board (``table.ceiling``) a carried object first rises this much off the table, then
+# slides out horizontally beneath the board before it lifts: the board must clear the tallest
+# object by this rise plus a margin for the arm's lag (``tmp_interface/grasps.py`` uses the rise).
+SHELF_RISE = 0.02
+SHELF_MARGIN = 0.01
+SHELF_BOARD_THICKNESS = 0.015
+# Baxter's hands in the untucked home pose reach down to z = 0.106 over x 0.47..0.65, |y| 0.09..0.26
+# (measured, link AABBs): a board there would cut through them before anything moves.
+HOME_HANDS_LOWEST_Z = 0.106
+HOME_HANDS_AREA = ((0.47, 0.65), (0.09, 0.26))  # x range, |y| range
 
 # the names the world backend renders (``world/specs.py``); anything else is written [r, g, b]
 NAMED_COLORS: dict[str, tuple[float, float, float]] = {
@@ -70,6 +92,30 @@ def usable_area(table: Region) -> tuple[tuple[float, float], tuple[float, float]
     """(x range, y range) where objects stand: the table top minus its front margin."""
     (x0, x1), ys = table.x_range, table.y_range
     return (x0 + USABLE_FRONT_MARGIN, x1), ys
+
+
+class GraspKind(str, Enum):
+    """How a hand may take an object: from above (fingers down) or from the side (horizontal)."""
+
+    TOP = "top"
+    SIDE = "side"
+
+
+class Layout(str, Enum):
+    """Where generated clutter goes (``schema/clutter.py``)."""
+
+    SCATTER = "scatter"  # random sequential placement around the target
+    PACKED = "packed"  # a hexagonal lattice grown outward from the target
+    RINGS = "rings"  # ring k of 6k objects around the target, gaps widening outward
+    ROWS = "rows"  # rows filling the table from the back
+
+
+class TargetPlacement(str, Enum):
+    """Where a generated target stands: drawn by the seed, at the usable area's centre, at its back."""
+
+    RANDOM = "random"
+    CENTER = "center"
+    BACK = "back"
 
 
 class Limits(_Frozen):
@@ -147,6 +193,10 @@ class Box(_ObjectBase):
 SceneObject = Annotated[Union[Cylinder, Box], Field(discriminator="shape")]
 
 
+# surface gaps between lattice neighbours when ``gap`` is not given: about a finger's thickness
+DEFAULT_LATTICE_GAP = (0.008, 0.012)
+
+
 class Clutter(_Frozen):
     """Objects generated deterministically on the usable area; the target is drawn by the seed."""
 
@@ -162,16 +212,32 @@ class Clutter(_Frozen):
     # clutter gathers around the target, as on the paper's tables: the others are drawn within
     # this distance of it, the circle widening as it fills; null spreads them over the whole table
     spread: Positive | None = 0.06
+    layout: Layout = Field(default=Layout.SCATTER, description="scatter (random, around the target), "
+                           "packed (hexagonal lattice), rings (6k objects in ring k) or rows (from the back)")
+    gap: tuple[Annotated[float, Field(strict=True, ge=OVERLAP_CLEARANCE, le=0.2, allow_inf_nan=False)],
+               Annotated[float, Field(strict=True, ge=OVERLAP_CLEARANCE, le=0.2, allow_inf_nan=False)]] | None = Field(
+        default=None, description="[min, max] surface gap between neighbours in the packed, rings and rows "
+        "layouts, metres (0.002..0.2); default [0.008, 0.012]")
+    target: TargetPlacement = Field(default=TargetPlacement.RANDOM, description="where the target stands: "
+                                    "random (drawn by the seed), center (of the usable area) or back (far rows)")
+
+    @property
+    def gap_range(self) -> tuple[float, float]:
+        return self.gap if self.gap is not None else DEFAULT_LATTICE_GAP
 
 
 class _ScenarioBase(_Frozen):
     domain: str  # relative to the scenario file
     seed: Annotated[int, Field(strict=True)] = 0
-    table: Region = DEFAULT_TABLE
+    table: Table = DEFAULT_TABLE
     storage: Region = DEFAULT_STORAGE
     goal: Region = DEFAULT_GOAL
     limits: Limits = Limits()
     selection: Selection = Selection.PAPER
+    grasps: tuple[GraspKind, ...] = Field(
+        default=(GraspKind.TOP, GraspKind.SIDE), min_length=1,
+        description="grasp kinds the hands may use: top and/or side; [side] is the paper's setting "
+        "(the authors' system grasps with one horizontal side approach per arm)")
     description: str | None = None
 
 

@@ -3,7 +3,8 @@
 Order of work: YAML syntax, then the schema and duplicate keys, the referenced domain file (its
 own problems are reported against its own file), then the semantic checks: exactly one of
 ``objects``/``clutter``, the target, duplicate ids, objects off the table, too wide for the
-grippers, or overlapping (real footprints).  Clutter is generated before the object checks, so
+grippers, or overlapping (real footprints), and a shelf board (``table.ceiling``) that is too low
+(``schema/scenario_shelf.py``).  Clutter is generated before the object checks, so
 generated objects pass the same checks as hand-placed ones.
 """
 
@@ -22,12 +23,15 @@ from tmp_idan_cli.schema.scenario import (
     MAX_GRASP_WIDTH,
     OVERLAP_CLEARANCE,
     Box,
+    Clutter,
     Cylinder,
+    Layout,
     Region,
     Scenario,
     ScenarioFile,
     usable_area,
 )
+from tmp_idan_cli.schema.scenario_shelf import shelf_problems
 from tmp_idan_cli.schema.scenario_geometry import footprint, gap, inside, too_close
 from tmp_idan_cli.schema.yaml_positions import KeyPath, YamlDocument, load_yaml
 
@@ -145,7 +149,13 @@ def _from_clutter(spec: ScenarioFile, doc: YamlDocument, found: Collector) -> Sc
     clutter = spec.clutter
     assert clutter is not None
     ranges_ok = True
-    for key in ("radius", "box_side", "height"):
+    if clutter.gap is not None and clutter.layout is Layout.SCATTER:
+        found.add(SemanticError, [doc.problem(("clutter", "gap"), "'gap' sets the packed, rings and rows layouts; "
+                                              "scatter keeps its 'clearance' between objects")])
+        ranges_ok = False
+    for key in ("radius", "box_side", "height", "gap"):
+        if getattr(clutter, key) is None:
+            continue
         lo, hi = getattr(clutter, key)
         if lo > hi:
             found.add(SemanticError, [doc.problem(("clutter", key), "expected [min, max] with min ≤ max")])
@@ -161,9 +171,7 @@ def _from_clutter(spec: ScenarioFile, doc: YamlDocument, found: Collector) -> Sc
     try:
         generated = generate_clutter(clutter, seed, spec.table, spec.target)
     except TableFull as full:
-        found.add(SemanticError, [doc.problem(("clutter", "count"), f"the table cannot hold {full.count} "
-                                              f"objects of these sizes (placed {full.placed}): use fewer or "
-                                              "smaller objects, or a smaller clearance")])
+        found.add(SemanticError, [_table_full(clutter, full, doc)])
         return None
     if spec.target is not None and spec.target not in {o.id for o in generated.objects}:
         found.add(SemanticError, [doc.problem(("target",), f"unknown target '{spec.target}' (clutter "
@@ -174,6 +182,16 @@ def _from_clutter(spec: ScenarioFile, doc: YamlDocument, found: Collector) -> Sc
                     target=generated.target)
 
 
+def _table_full(clutter: Clutter, full: TableFull, doc: YamlDocument) -> Problem:
+    if clutter.layout is Layout.SCATTER:
+        return doc.problem(("clutter", "count"), f"the table cannot hold {full.count} objects of these sizes "
+                           f"(placed {full.placed}): use fewer or smaller objects, or a smaller clearance")
+    lo, hi = clutter.gap_range
+    return doc.problem(("clutter", "gap") if clutter.gap is not None else ("clutter", "count"),
+                       f"the table cannot hold {full.count} objects in the {clutter.layout.value} layout with "
+                       f"surface gaps of {lo:g}..{hi:g} m (placed {full.placed}): use fewer objects or smaller gaps")
+
+
 def scenario_from_document(doc: YamlDocument) -> LoadedScenario:
     """Validate parsed YAML as a scenario; raises an ``InputError`` subclass with every problem."""
     found = start_document(doc, "a scenario file must be a mapping (domain, target, objects)")
@@ -181,6 +199,7 @@ def scenario_from_document(doc: YamlDocument) -> LoadedScenario:
     spec = validate_document(doc, ScenarioFile, found)
     found.add(SemanticError, _region_problems(spec, doc))
     scenario = _materialise(spec, doc, found)
+    found.add(SemanticError, shelf_problems(spec, scenario.objects if scenario is not None else (), doc))
     found.raise_if_errors()
     assert scenario is not None and domain is not None
     resolved = scenario.model_copy(update={"domain": domain.path})
