@@ -1,13 +1,19 @@
-"""TMP interface: grasp candidates (top-down at several yaws, and from the side) for cylinders and boxes."""
+"""TMP interface: grasp candidates (top-down at several yaws, and from the side) for cylinders and boxes.
+
+What a scene allows is a ``GraspAccess``: the scenario's grasp kinds, and a shelf board beneath
+which top grasps are impossible and a carried object rises a little, slides out horizontally
+from under the board, and only then lifts.
+"""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 from tmp_idan_cli.schema.domain import Arm
-from tmp_idan_cli.world.specs import ObjectSpec
+from tmp_idan_cli.schema.scenario import SHELF_RISE
+from tmp_idan_cli.world.specs import GRASP_KINDS, ObjectSpec, SceneSpec, ShelfBoard
 from tmp_idan_cli.world.transforms import Pose, Vec3, axis, quat_from_axes
 
 # Tip-to-tip opening measured on the URDF's fingers; an object must fit with some slack either side.
@@ -19,8 +25,35 @@ TOP_DEPTH = 0.02  # the gripper frame sits this far below an object's top in a t
 PAD_BEYOND_TIP = 0.0035  # the paddle tips reach this far past the gripper frame
 PRE_GRASP_BACKOFF = 0.11  # pre-grasp: back along the approach (the brief's 10-12 cm)
 LIFT_HEIGHT = 0.20  # carried objects pass 6 cm above the tallest (0.14 m) object top, lag included
-TOP_YAWS = 6  # finger-axis headings tried for symmetric objects, over half a turn
-SIDE_HEADINGS = (0.0, -math.pi / 6, math.pi / 6)  # approach headings around the shoulder's radial
+TOP_YAWS = 12  # finger-axis headings tried for symmetric objects, over half a turn
+# Side approaches every 15 degrees within 75 of the shoulder's radial.  The wrist reaches a
+# horizontal grasp only on one side of the radial for each roll of the hand about its approach
+# (measured on a 2 cm cylinder, x 0.55..0.75: the left arm with its fingers' x axis down from 75
+# degrees right of the radial to 5 right, with it up from 10 to 80 left; the right arm mirrored),
+# so each heading gets the roll that reaches it.  Three headings around the radial (the former
+# set) left dense rows with no reachable side grasp that passed between the neighbours.
+SIDE_HEADINGS = tuple(math.radians(d) for d in (0, -15, 15, -30, 30, -45, 45, -60, 60, -75, 75))
+SHELF_EXIT_MARGIN = 0.02  # a carried object leaves the board's footprint by this much before it lifts
+
+
+@dataclass(frozen=True)
+class GraspAccess:
+    """The grasp kinds a scene allows, and the shelf board (if any) the hand must stay beneath."""
+
+    kinds: frozenset[str] = field(default_factory=lambda: frozenset(GRASP_KINDS))
+    board: ShelfBoard | None = None
+
+    @classmethod
+    def of(cls, scene: SceneSpec) -> GraspAccess:
+        return cls(frozenset(scene.grasps), scene.shelf_board)
+
+    @property
+    def top(self) -> bool:
+        return "top" in self.kinds and self.board is None
+
+    @property
+    def side(self) -> bool:
+        return "side" in self.kinds
 
 
 @dataclass(frozen=True)
@@ -30,6 +63,12 @@ class Grasp:
     pre_pose: Pose
     lift_pose: Pose
     heading: float  # the finger axis (top) or the approach (side) heading, for the record
+    lift_via: tuple[Pose, ...] = ()  # waypoints between the grasp and the lift (out from under a shelf)
+
+    @property
+    def lift_waypoints(self) -> tuple[Pose, ...]:
+        """The gripper poses the carried object passes through after the grasp, the lift last."""
+        return (*self.lift_via, self.lift_pose)
 
     @property
     def approach(self) -> Vec3:
@@ -43,9 +82,10 @@ def _top_pose(center: Vec3, top_z: float, depth: float, finger_heading: float) -
     return (center[0], center[1], top_z - depth), quat_from_axes(fx, fy, fz)
 
 
-def _side_pose(center: Vec3, z: float, approach_heading: float) -> Pose:
+def _side_pose(center: Vec3, z: float, approach_heading: float, fingers_x_up: bool = False) -> Pose:
     fz = (math.cos(approach_heading), math.sin(approach_heading), 0.0)
-    fy = (-fz[1], fz[0], 0.0)  # fingers close horizontally, across the approach
+    # fingers close horizontally, across the approach; the sign picks the hand's roll
+    fy = (fz[1], -fz[0], 0.0) if fingers_x_up else (-fz[1], fz[0], 0.0)
     fx = (fy[1] * fz[2] - fy[2] * fz[1], fy[2] * fz[0] - fy[0] * fz[2], fy[0] * fz[1] - fy[1] * fz[0])
     # Put the object's axis between the pads, whose centre is a little behind the gripper frame.
     return (center[0] + fz[0] * PAD_CENTER_BACK, center[1] + fz[1] * PAD_CENTER_BACK, z), quat_from_axes(fx, fy, fz)
@@ -57,6 +97,29 @@ def _with_pre_and_lift(kind: Literal["top", "side"], pose: Pose, heading: float)
             pose[0][2] - a[2] * PRE_GRASP_BACKOFF), pose[1])
     lift = ((pose[0][0], pose[0][1], pose[0][2] + LIFT_HEIGHT), pose[1])
     return Grasp(kind, pose, pre, lift, heading)
+
+
+def _exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, margin: float) -> float:
+    """How far (x, y) must move along the unit (dx, dy) to leave the board's footprint grown by ``margin``."""
+    out = math.inf
+    for p, d, c, half in ((x, dx, board.center[0], board.size[0] / 2), (y, dy, board.center[1], board.size[1] / 2)):
+        if abs(d) > 1e-9:
+            edge = c + math.copysign(half + margin, d)
+            out = min(out, max(0.0, (edge - p) / d))
+    return out
+
+
+def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard) -> Grasp:
+    """The side grasp carrying out beneath ``board``: rise, retreat along the approach, then lift."""
+    (gx, gy, gz), orn = grasp.pose
+    a = grasp.approach
+    norm = math.hypot(a[0], a[1])
+    bx, by = -a[0] / norm, -a[1] / norm  # back along the approach: the way the hand came in is free
+    retreat = _exit_distance(center[0], center[1], bx, by, board, spec.footprint_radius + SHELF_EXIT_MARGIN)
+    raised = ((gx, gy, gz + SHELF_RISE), orn)
+    out = ((gx + bx * retreat, gy + by * retreat, gz + SHELF_RISE), orn)
+    lift = ((out[0][0], out[0][1], gz + LIFT_HEIGHT), orn)
+    return Grasp(grasp.kind, grasp.pose, grasp.pre_pose, lift, grasp.heading, (raised, out))
 
 
 def widths(spec: ObjectSpec, yaw: float) -> list[tuple[float, float]]:
@@ -97,10 +160,21 @@ def below_top_grasp_z(spec: ObjectSpec, center: Vec3, gap: float = 0.006) -> flo
     return top - top_depth(spec) - PAD_BEYOND_TIP - gap - PAD_HALF_LENGTH
 
 
+def _rolls(arm: Arm, offset: float) -> tuple[bool, ...]:
+    """The hand rolls (fingers' x axis up?) that reach a heading ``offset`` from the radial (measured)."""
+    toward_body = offset < 0 if arm is Arm.LEFT else offset > 0
+    if abs(offset) < 1e-9:
+        return (False, True)
+    return (False,) if toward_body else (True,)
+
+
 def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_xy: tuple[float, float],
                 height_fraction: float = 0.55, headings: tuple[float, ...] = SIDE_HEADINGS,
                 grasp_z: float | None = None) -> list[Grasp]:
-    """Horizontal approaches from around the shoulder's direction, fingers across the object."""
+    """Horizontal approaches around the shoulder's direction, fingers across the object.
+
+    ``headings`` are offsets from the shoulder's radial; a box turns each to its nearest face.
+    """
     height = spec.full_height
     base_z = center[2] - height / 2
     # Pads reach PAD_HALF_LENGTH below the grasp height: keep them clear of the support.
@@ -111,6 +185,7 @@ def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_x
         return []
     radial = math.atan2(center[1] - shoulder_xy[1], center[0] - shoulder_xy[0])
     out = []
+    seen: set[tuple[float, bool]] = set()
     for d in headings:
         heading = _wrap(radial + d)
         if spec.shape == "box" and spec.size:
@@ -125,16 +200,23 @@ def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_x
             width = 2 * spec.radius
         if not fits(arm, width):
             continue
-        out.append(_with_pre_and_lift("side", _side_pose(center, z, heading), heading))
+        for up in _rolls(arm, _wrap(heading - radial)):
+            if (round(heading, 6), up) not in seen:
+                seen.add((round(heading, 6), up))
+                out.append(_with_pre_and_lift("side", _side_pose(center, z, heading, up), heading))
     return out
 
 
 SHOULDER_XY = {Arm.LEFT: (0.064, 0.259), Arm.RIGHT: (0.064, -0.259)}
 
 
-def grasp_candidates(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, *, side: bool = True) -> list[Grasp]:
-    """Top-down grasps first (they lift straight out of clutter), then side grasps."""
-    out = top_grasps(spec, center, yaw, arm)
-    if side:
-        out += side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm])
+def grasp_candidates(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm,
+                     access: GraspAccess = GraspAccess()) -> list[Grasp]:
+    """Top-down grasps first (they lift straight out of clutter), then side grasps, as ``access`` allows."""
+    out = top_grasps(spec, center, yaw, arm) if access.top else []
+    if access.side:
+        sides = side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm])
+        board = access.board
+        out += sides if board is None or not board.covers(center[0], center[1], spec.footprint_radius) else [
+            under_board(g, spec, center, board) for g in sides]
     return out

@@ -12,7 +12,7 @@ from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.perception.scene_perception import ObjectObservation, ScenePerception
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
-from tmp_idan_cli.tmp_interface.grasps import grasp_candidates
+from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge, joint_distance
 from tmp_idan_cli.tmp_interface.pick import GraspPlan, grasp_plans
 from tmp_idan_cli.tmp_interface.skills import SKILLS
@@ -82,10 +82,10 @@ class TmpInterface:
 
     # ----- queries for the engine ---------------------------------------------------------------------
     def _reach_test(self, o: ObjectObservation, arm: Arm) -> bool:
-        """Some top-down or side grasp has an IK solution, obstacles ignored."""
+        """Some grasp the scene allows has an IK solution, obstacles ignored."""
         seed = self.knowledge.arm_joints(arm)
         return any(solve_ik(self.world, arm, g.pose, seed) is not None
-                   for g in grasp_candidates(o.spec, o.position, o.yaw, arm))
+                   for g in grasp_candidates(o.spec, o.position, o.yaw, arm, GraspAccess.of(self.scene)))
 
     def blockers(self) -> list[str]:
         """The engine's ``BlockerSource``: what obstructs the target now (cached per configuration)."""
@@ -139,10 +139,15 @@ class TmpInterface:
                 for q in motion:
                     found.extend(o for o in sorted(world.colliding_objects(arm, q)) if o != target)
             if grasp is not None:
-                q_lift = solve_ik(world, arm, grasp.grasp.lift_pose, grasp.q_grasp)
-                if q_lift is not None:
+                lift = [grasp.q_grasp]
+                for pose in grasp.grasp.lift_waypoints:  # straight up, or out from under a shelf first
+                    q_next = solve_ik(world, arm, pose, lift[-1])
+                    if q_next is None:
+                        break
+                    lift.append(q_next)
+                if len(lift) > 1:
                     world.set_arm(arm, grasp.q_grasp)
                     world.attach(arm, target)
-                    for q in densify([grasp.q_grasp, q_lift], resolution_of(world.space(arm))):
+                    for q in densify(lift, resolution_of(world.space(arm))):
                         found.extend(o for o in sorted(world.colliding_objects(arm, q)) if o != target)
         return list(dict.fromkeys(found))

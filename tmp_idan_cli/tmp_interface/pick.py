@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
-from tmp_idan_cli.tmp_interface.grasps import Grasp, grasp_candidates
+from tmp_idan_cli.tmp_interface.grasps import Grasp, GraspAccess, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge, joint_distance
 
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
@@ -27,7 +27,7 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
     o = tk.kb.obj(object_id)
     start = tk.kb.arm_joints(arm)
     plans = []
-    for g in grasp_candidates(o.spec, o.position, o.yaw, arm):
+    for g in grasp_candidates(o.spec, o.position, o.yaw, arm, GraspAccess.of(tk.sim.scene)):
         q_grasp = tk.ik(arm, g.pose, start)
         if q_grasp is None:
             continue
@@ -44,7 +44,11 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
 
 def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm,
                       ignored: frozenset[int] = frozenset()) -> tuple[list[Config], list[Config]] | None:
-    """The straight approach (hand may touch the object) and the straight lift (object carried)."""
+    """The straight approach (hand may touch the object) and the lift (object carried).
+
+    The lift is straight up, or under a shelf board straight legs through the grasp's
+    ``lift_via`` (a small rise, then out from under the board) before going up.
+    """
     with tk.world.touching_allowed(arm, object_id):
         approach = tk.line(arm, gp.q_pre, gp.grasp.pre_pose, gp.grasp.pose, ignored)
     if approach is None:
@@ -52,8 +56,15 @@ def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm
     with tk.world.saved():
         tk.world.set_arm(arm, approach[-1])
         tk.world.attach(arm, object_id)
-        lift = tk.line(arm, approach[-1], gp.grasp.pose, gp.grasp.lift_pose, ignored)
-    return (approach, lift) if lift is not None else None
+        lift = [approach[-1]]
+        here = gp.grasp.pose
+        for pose in gp.grasp.lift_waypoints:
+            leg = tk.line(arm, lift[-1], here, pose, ignored)
+            if leg is None:
+                return None
+            lift.extend(leg[1:])
+            here = pose
+    return approach, lift
 
 
 def pick(tk: MotionToolkit, task: Task) -> Acknowledgement:

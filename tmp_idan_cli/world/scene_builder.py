@@ -1,16 +1,17 @@
-"""World backend: builds the static scene (ground, table, storage and goal stands) and the objects."""
+"""World backend: builds the static scene (ground, table, storage and goal stands, a shelf board) and the objects."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
 
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec, rgba
+from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec, ShelfBoard, rgba
 
 FLOOR_Z = -0.93  # the floor in Baxter's base frame (pedestal height)
 TABLE_RGBA = (0.75, 0.6, 0.45, 1.0)
 STORAGE_RGBA = (0.3, 0.3, 0.35, 1.0)
 GOAL_RGBA = (0.2, 0.65, 0.3, 1.0)
+SHELF_RGBA = (0.55, 0.45, 0.35, 0.6)  # see-through enough to watch the hands beneath it
 
 
 @dataclass
@@ -22,10 +23,12 @@ class SceneBodies:
     storage: int
     goal: int
     objects: dict[str, int] = field(default_factory=dict)
+    shelf: int | None = None  # the shelf board over the table, when the scenario has a ceiling
 
     @property
     def fixtures(self) -> tuple[int, ...]:
-        return (self.ground, self.table, self.storage, self.goal)
+        stands = (self.ground, self.table, self.storage, self.goal)
+        return stands if self.shelf is None else (*stands, self.shelf)
 
 
 def _stand(p, client: int, region: RegionSpec, color: tuple[float, ...], visuals: bool) -> int:  # type: ignore[no-untyped-def]
@@ -35,6 +38,15 @@ def _stand(p, client: int, region: RegionSpec, color: tuple[float, ...], visuals
     col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
     vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=color, physicsClientId=client) if visuals else -1
     return p.createMultiBody(0, col, vis, [region.center[0], region.center[1], FLOOR_Z + hz], physicsClientId=client)
+
+
+def _shelf(p, client: int, board: ShelfBoard, visuals: bool) -> int:  # type: ignore[no-untyped-def]
+    """The board as a static box floating over the table (its posts would only block the arms)."""
+    half = [board.size[0] / 2, board.size[1] / 2, board.thickness / 2]
+    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
+    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=SHELF_RGBA, physicsClientId=client) if visuals else -1
+    return p.createMultiBody(0, col, vis, [board.center[0], board.center[1], board.bottom + board.thickness / 2],
+                             physicsClientId=client)
 
 
 def object_pose(spec: ObjectSpec, table_height: float) -> tuple[list[float], tuple[float, ...]]:
@@ -74,6 +86,8 @@ def build_scene(p, client: int, scene: SceneSpec, *, dynamic_objects: bool, visu
         storage=_stand(p, client, scene.storage, STORAGE_RGBA, visuals),
         goal=_stand(p, client, scene.goal, GOAL_RGBA, visuals),
     )
+    if scene.shelf_board is not None:
+        bodies.shelf = _shelf(p, client, scene.shelf_board, visuals)
     for fixture in bodies.fixtures:
         p.changeDynamics(fixture, -1, lateralFriction=1.0, physicsClientId=client)
     for spec in scene.objects:

@@ -90,6 +90,22 @@ DEFAULT_STORAGE = _region(scenario_defaults.DEFAULT_STORAGE)
 DEFAULT_GOAL = _region(scenario_defaults.DEFAULT_GOAL)
 
 
+GRASP_KINDS = ("top", "side")
+
+
+@dataclass(frozen=True)
+class ShelfBoard:
+    """A horizontal board over the table: its footprint, the z of its underside and its thickness."""
+
+    center: tuple[float, float]
+    size: tuple[float, float]
+    bottom: float
+    thickness: float = scenario_defaults.SHELF_BOARD_THICKNESS
+
+    def covers(self, x: float, y: float, margin: float = 0.0) -> bool:
+        return abs(x - self.center[0]) < self.size[0] / 2 + margin and abs(y - self.center[1]) < self.size[1] / 2 + margin
+
+
 @dataclass(frozen=True)
 class SceneSpec:
     objects: tuple[ObjectSpec, ...]
@@ -99,6 +115,14 @@ class SceneSpec:
     goal: RegionSpec = DEFAULT_GOAL
     limits: Limits = field(default_factory=Limits)
     seed: int = 0
+    grasps: tuple[str, ...] = GRASP_KINDS  # grasp kinds the hands may use (scenario ``grasps``)
+    ceiling: float | None = None  # a shelf board this far above the table top (scenario ``table.ceiling``)
+
+    @property
+    def shelf_board(self) -> ShelfBoard | None:
+        if self.ceiling is None:
+            return None
+        return ShelfBoard(self.table.center, self.table.size, self.table.height + self.ceiling)
 
     def object(self, object_id: str) -> ObjectSpec:
         for o in self.objects:
@@ -161,6 +185,7 @@ def scene_spec(scenario: Any) -> SceneSpec:
         execution_retries=int(_get(limits, "execution_retries", 0) or 0),
     )
     objects = tuple(object_spec(o) for o in (_get(scenario, "objects") or ()))
+    ceiling = _get(_get(scenario, "table"), "ceiling")
     return SceneSpec(
         objects=objects,
         target=str(_get(scenario, "target")),
@@ -169,4 +194,6 @@ def scene_spec(scenario: Any) -> SceneSpec:
         goal=_region(_get(scenario, "goal"), DEFAULT_GOAL),
         limits=lim,
         seed=int(_get(scenario, "seed", 0) or 0),
+        grasps=tuple(str(_enum_value(k)) for k in (_get(scenario, "grasps") or GRASP_KINDS)),
+        ceiling=float(ceiling) if ceiling is not None else None,
     )
