@@ -11,6 +11,8 @@
 #   limits: {depth: 100, motion_time_s: 1.0, motion_checks: null, execution_retries: 0}
 #            (motion_checks null: derived from motion_time_s by the motion planner)
 #   selection: paper             or blockers (move the objects blocking the target first)
+#   grasps: [top, side]          grasp kinds allowed; [side] is the paper's setting
+#   table: {..., ceiling: 0.18}  a shelf board this far above the table top (default: none)
 # Objects: a cylinder has radius and height, a box size [sx, sy, sz]; yaw (radians, default 0),
 # color (a name or [r, g, b]) and mass (kg, default 0.2) are optional.  Every object must fit
 # Baxter's grippers (at most 0.040 m across at its narrowest) and stand on the table apart from

@@ -5,7 +5,16 @@ from __future__ import annotations
 import math
 
 from tmp_idan_cli.schema.domain import Arm
-from tmp_idan_cli.tmp_interface.grasps import LIFT_HEIGHT, PRE_GRASP_BACKOFF, TOP_DEPTH, grasp_candidates, top_grasps
+from tmp_idan_cli.schema.scenario import SHELF_RISE
+from tmp_idan_cli.tmp_interface.grasps import (
+    LIFT_HEIGHT,
+    PRE_GRASP_BACKOFF,
+    SIDE_HEADINGS,
+    TOP_DEPTH,
+    GraspAccess,
+    grasp_candidates,
+    top_grasps,
+)
 from tmp_idan_cli.tmp_interface.placements import (
     PRE_PLACE_HEIGHT,
     SLOT_PITCH,
@@ -13,7 +22,7 @@ from tmp_idan_cli.tmp_interface.placements import (
     gripper_targets,
     storage_slots,
 )
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec
+from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, ShelfBoard
 from tmp_idan_cli.world.transforms import axis, compose, invert
 
 CYL = ObjectSpec("c", "cylinder", (0.6, 0.0), radius=0.02, height=0.12)
@@ -70,3 +79,54 @@ def test_gripper_targets_put_the_object_where_asked() -> None:
         assert math.dist(placed[0], target[0]) < 1e-9
         assert abs(pre[0][2] - grip[0][2] - PRE_PLACE_HEIGHT) < 1e-9
         assert math.dist(compose(invert(grip), grip)[0], (0, 0, 0)) < 1e-9
+
+
+# --- grasp access: the scenario's kinds and a shelf board ---------------------------------------
+
+BOARD = ShelfBoard(center=(0.625, 0.0), size=(0.35, 0.90), bottom=0.08)
+
+
+def test_side_only_access_offers_no_top_grasp() -> None:
+    for arm in Arm:
+        grasps = grasp_candidates(CYL, CENTER, 0.0, arm, GraspAccess(frozenset({"side"})))
+        assert grasps and {g.kind for g in grasps} == {"side"}
+        assert {g.kind for g in grasp_candidates(CYL, CENTER, 0.0, arm, GraspAccess(frozenset({"top"})))} == {"top"}
+
+
+def test_side_headings_span_the_radial_with_a_roll_for_each() -> None:
+    sides = [g for g in grasp_candidates(CYL, CENTER, 0.0, Arm.LEFT) if g.kind == "side"]
+    headings = sorted({round(g.heading, 6) for g in sides})
+    assert len(headings) == len(SIDE_HEADINGS)
+    assert max(headings) - min(headings) > math.radians(140)
+    # both rolls of the hand about its approach appear: the fingers' x axis down and up
+    assert {round(axis(g.pose[1], 0)[2]) for g in sides} == {-1, 1}
+
+
+def test_beneath_a_board_grasps_are_side_ones_carried_out_before_the_lift() -> None:
+    for arm in Arm:
+        grasps = grasp_candidates(CYL, CENTER, 0.0, arm, GraspAccess(board=BOARD))
+        assert grasps and all(g.kind == "side" for g in grasps)
+        for g in grasps:
+            raised, out, lift = g.lift_waypoints
+            assert abs(raised[0][2] - g.pose[0][2] - SHELF_RISE) < 1e-9  # a small rise first
+            assert abs(out[0][2] - raised[0][2]) < 1e-9  # then straight out, horizontally
+            # the object (1.5 cm behind the gripper frame) has left the board's footprint
+            a = g.approach
+            obj_x, obj_y = out[0][0] - a[0] * 0.015, out[0][1] - a[1] * 0.015
+            assert not BOARD.covers(obj_x, obj_y, CYL.footprint_radius)
+            assert lift[0][:2] == out[0][:2] and lift[0][2] > out[0][2]
+            # and nothing on the way rises to the board
+            assert all(p[0][2] + CYL.height / 2 < BOARD.bottom for p in g.lift_waypoints[:2])
+
+
+def test_objects_off_the_board_lift_straight_up() -> None:
+    away = ObjectSpec("far", "cylinder", (0.3, 0.7), radius=0.02, height=0.12)
+    grasps = grasp_candidates(away, (0.3, 0.7, -0.04), 0.0, Arm.LEFT, GraspAccess(board=BOARD))
+    assert grasps and all(g.lift_via == () for g in grasps)
+
+
+def test_a_shorter_backoff_keeps_the_grasp_and_moves_only_the_pre_grasp() -> None:
+    g = grasp_candidates(CYL, CENTER, 0.0, Arm.RIGHT)[0]
+    short = g.backed_off(0.05)
+    assert short.pose == g.pose and short.lift_pose == g.lift_pose
+    assert abs(math.dist(short.pre_pose[0], g.pose[0]) - 0.05) < 1e-9

@@ -133,6 +133,8 @@ def rings(spec: Clutter, rng: random.Random, table: Region, target: str | None) 
             break
         gap = lo + (hi - lo) * min(1.0, (k - 1) / max(1, needed - 1))
         radius += gap + widest if k == 1 else gap + 2 * widest
+        # and wide enough for 6k neighbours on the circle to stand the smallest gap apart
+        radius = max(radius, (2 * widest + lo) / (2 * math.sin(math.pi / (6 * k))))
         phase = rng.uniform(0.0, 2 * math.pi)
         for j in range(6 * k):
             if not queue:
@@ -184,11 +186,15 @@ def rows(spec: Clutter, rng: random.Random, table: Region, target: str | None) -
 
 def _row_target(placement: TargetPlacement, spots: list[tuple[int, float, float, int]], rng: random.Random,
                 drawn: int, area) -> int:  # type: ignore[no-untyped-def]
-    """The target's index: drawn, nearest the filled block's centre, or in the two back rows' middle."""
+    """The target's index: drawn, nearest the filled block's centre, or in the back rows' middle.
+
+    The back rows are the back half of the rows (at least the back row), within 15 cm of the middle.
+    """
     if placement is TargetPlacement.RANDOM:
         return drawn
     if placement is TargetPlacement.BACK:
-        middle = [s for s in spots if s[3] < 2 and abs(s[2] - (area[1][0] + area[1][1]) / 2) <= 0.15]
+        back_rows = max(1, (spots[-1][3] + 1) // 2)
+        middle = [s for s in spots if s[3] < back_rows and abs(s[2] - (area[1][0] + area[1][1]) / 2) <= 0.15]
         return rng.choice(middle or spots)[0]
     cx = sum(s[1] for s in spots) / len(spots)
     cy = sum(s[2] for s in spots) / len(spots)

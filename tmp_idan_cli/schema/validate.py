@@ -14,7 +14,7 @@ from tmp_idan_cli.errors import Problem, SchemaError
 from tmp_idan_cli.schema.andor_text import read_andor
 from tmp_idan_cli.schema.domain import Domain
 from tmp_idan_cli.schema.domain_loader import LoadedDomain, domain_from_document
-from tmp_idan_cli.schema.scenario import ScenarioFile
+from tmp_idan_cli.schema.scenario import Box, Cylinder, ScenarioFile
 from tmp_idan_cli.schema.scenario_loader import LoadedScenario, scenario_from_document
 from tmp_idan_cli.schema.yaml_positions import load_yaml
 
@@ -57,12 +57,23 @@ def _domain_report(kind: FileKind, loaded: LoadedDomain) -> ValidationReport:
                             loaded.warnings, loaded)
 
 
+def _object_summary(obj: Cylinder | Box) -> dict[str, Any]:
+    """One generated object as plain data: what ``tmp-idan validate`` lists."""
+    dims: dict[str, Any] = ({"radius": obj.radius, "height": obj.height} if isinstance(obj, Cylinder)
+                            else {"size": list(obj.size), "yaw": obj.yaw})
+    return {"id": obj.id, "shape": obj.shape, "position": list(obj.position), **dims}
+
+
 def _scenario_report(loaded: LoadedScenario) -> ValidationReport:
     s = loaded.scenario
     summary = {"objects": len(s.objects), "target": s.target, "domain": s.domain,
                "cylinders": sum(1 for o in s.objects if o.shape == "cylinder"),
                "boxes": sum(1 for o in s.objects if o.shape == "box"),
-               "generated": s.clutter is not None, "depth_limit": s.limits.depth}
+               "generated": s.clutter is not None, "depth_limit": s.limits.depth,
+               "grasps": [k.value for k in s.grasps], "ceiling": s.table.ceiling}
+    if s.clutter is not None:
+        summary["layout"] = s.clutter.layout.value
+        summary["generated_objects"] = [_object_summary(o) for o in s.objects]
     name = loaded.path.rsplit("/", 1)[-1].removesuffix(".yaml").removesuffix(".yml")
     return ValidationReport(FileKind.SCENARIO, loaded.path, name, summary,
                             loaded.warnings + loaded.domain.warnings, loaded)

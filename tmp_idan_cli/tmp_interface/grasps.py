@@ -24,6 +24,9 @@ PAD_CENTER_BACK = 0.015  # the pads' centre lies this far behind the gripper fra
 TOP_DEPTH = 0.02  # the gripper frame sits this far below an object's top in a top-down grasp
 PAD_BEYOND_TIP = 0.0035  # the paddle tips reach this far past the gripper frame
 PRE_GRASP_BACKOFF = 0.11  # pre-grasp: back along the approach (the brief's 10-12 cm)
+# shorter backoffs tried when the full one has no IK: a low side grasp close to the body leaves
+# the arm no room to fold back 11 cm (measured on the front row of a shelf at x = 0.64)
+SHORT_BACKOFFS = (0.08, 0.05)
 LIFT_HEIGHT = 0.20  # carried objects pass 6 cm above the tallest (0.14 m) object top, lag included
 TOP_YAWS = 12  # finger-axis headings tried for symmetric objects, over half a turn
 # Side approaches every 15 degrees within 75 of the shoulder's radial.  The wrist reaches a
@@ -32,8 +35,16 @@ TOP_YAWS = 12  # finger-axis headings tried for symmetric objects, over half a t
 # degrees right of the radial to 5 right, with it up from 10 to 80 left; the right arm mirrored),
 # so each heading gets the roll that reaches it.  Three headings around the radial (the former
 # set) left dense rows with no reachable side grasp that passed between the neighbours.
+NEAR_RADIAL = math.radians(20)  # near the radial either roll may be the one that reaches (measured)
 SIDE_HEADINGS = tuple(math.radians(d) for d in (0, -15, 15, -30, 30, -45, 45, -60, 60, -75, 75))
-SHELF_EXIT_MARGIN = 0.02  # a carried object leaves the board's footprint by this much before it lifts
+# A horizontal hand's wrist reaches about 6 cm below its axis: lower side grasps put it into the
+# table (measured: 8 mm deep at 5.3 cm on a 9.6 cm box, clear at 6.5 cm).
+LOWEST_SIDE_GRASP = 0.065
+SHELF_EXIT_MARGIN = 0.01  # a carried object leaves the board's footprint by this much before it lifts
+# Out from under the board nothing stands in front of the shelf: a short lift frees the object from
+# the shelf's edge, and the motion planner does the rest (a full LIFT_HEIGHT there put the left
+# arm into the right hand, waiting at home, for objects right of the middle)
+SHELF_OUT_LIFT = 0.05
 
 
 @dataclass(frozen=True)
@@ -64,6 +75,12 @@ class Grasp:
     lift_pose: Pose
     heading: float  # the finger axis (top) or the approach (side) heading, for the record
     lift_via: tuple[Pose, ...] = ()  # waypoints between the grasp and the lift (out from under a shelf)
+
+    def backed_off(self, distance: float) -> Grasp:
+        """The same grasp with its pre-grasp ``distance`` back along the approach."""
+        a, (x, y, z) = self.approach, self.pose[0]
+        pre = ((x - a[0] * distance, y - a[1] * distance, z - a[2] * distance), self.pose[1])
+        return Grasp(self.kind, self.pose, pre, self.lift_pose, self.heading, self.lift_via)
 
     @property
     def lift_waypoints(self) -> tuple[Pose, ...]:
@@ -110,7 +127,7 @@ def _exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, 
 
 
 def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard) -> Grasp:
-    """The side grasp carrying out beneath ``board``: rise, retreat along the approach, then lift."""
+    """The side grasp carrying out beneath ``board``: rise, retreat along the approach, then a short lift."""
     (gx, gy, gz), orn = grasp.pose
     a = grasp.approach
     norm = math.hypot(a[0], a[1])
@@ -118,7 +135,7 @@ def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard)
     retreat = _exit_distance(center[0], center[1], bx, by, board, spec.footprint_radius + SHELF_EXIT_MARGIN)
     raised = ((gx, gy, gz + SHELF_RISE), orn)
     out = ((gx + bx * retreat, gy + by * retreat, gz + SHELF_RISE), orn)
-    lift = ((out[0][0], out[0][1], gz + LIFT_HEIGHT), orn)
+    lift = ((out[0][0], out[0][1], gz + SHELF_RISE + SHELF_OUT_LIFT), orn)
     return Grasp(grasp.kind, grasp.pose, grasp.pre_pose, lift, grasp.heading, (raised, out))
 
 
@@ -163,7 +180,7 @@ def below_top_grasp_z(spec: ObjectSpec, center: Vec3, gap: float = 0.006) -> flo
 def _rolls(arm: Arm, offset: float) -> tuple[bool, ...]:
     """The hand rolls (fingers' x axis up?) that reach a heading ``offset`` from the radial (measured)."""
     toward_body = offset < 0 if arm is Arm.LEFT else offset > 0
-    if abs(offset) < 1e-9:
+    if abs(offset) < NEAR_RADIAL:
         return (False, True)
     return (False,) if toward_body else (True,)
 
@@ -177,8 +194,8 @@ def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_x
     """
     height = spec.full_height
     base_z = center[2] - height / 2
-    # Pads reach PAD_HALF_LENGTH below the grasp height: keep them clear of the support.
-    z = base_z + max(PAD_HALF_LENGTH + 0.012, height_fraction * height) if grasp_z is None else grasp_z
+    # High enough for the wrist to clear the support; the pads (PAD_HALF_LENGTH either side) on the object.
+    z = base_z + max(LOWEST_SIDE_GRASP, height_fraction * height) if grasp_z is None else grasp_z
     if z - PAD_HALF_LENGTH < base_z - 0.001:
         return []
     if z + PAD_HALF_LENGTH > base_z + height + 0.01:
@@ -215,8 +232,8 @@ def grasp_candidates(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm,
     """Top-down grasps first (they lift straight out of clutter), then side grasps, as ``access`` allows."""
     out = top_grasps(spec, center, yaw, arm) if access.top else []
     if access.side:
-        sides = side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm])
         board = access.board
+        sides = side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm])
         out += sides if board is None or not board.covers(center[0], center[1], spec.footprint_radius) else [
             under_board(g, spec, center, board) for g in sides]
     return out

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
-from tmp_idan_cli.tmp_interface.grasps import Grasp, GraspAccess, grasp_candidates
+from tmp_idan_cli.tmp_interface.grasps import SHORT_BACKOFFS, Grasp, GraspAccess, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge, joint_distance
 
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
@@ -23,7 +23,10 @@ class GraspPlan:
 
 def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozenset[int] = frozenset(),
                 check: bool = True) -> list[GraspPlan]:
-    """Grasps whose pre-grasp and grasp have IK (collision-free when ``check``), nearest the arm first."""
+    """Grasps whose pre-grasp and grasp have IK (collision-free when ``check``), nearest the arm first.
+
+    A pre-grasp without IK or in collision is tried closer in (``SHORT_BACKOFFS``) before the grasp is dropped.
+    """
     o = tk.kb.obj(object_id)
     start = tk.kb.arm_joints(arm)
     plans = []
@@ -35,10 +38,11 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
             with tk.world.touching_allowed(arm, object_id):
                 if not tk.valid(arm, q_grasp, ignored):
                     continue
-        q_pre = tk.ik(arm, g.pre_pose, q_grasp)
-        if q_pre is None or (check and not tk.valid(arm, q_pre, ignored)):
-            continue
-        plans.append(GraspPlan(g, q_grasp, q_pre))
+        for grasp in (g, *(g.backed_off(d) for d in SHORT_BACKOFFS)):
+            q_pre = tk.ik(arm, grasp.pre_pose, q_grasp)
+            if q_pre is not None and (not check or tk.valid(arm, q_pre, ignored)):
+                plans.append(GraspPlan(grasp, q_grasp, q_pre))
+                break
     return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", joint_distance(start, gp.q_pre)))
 
 
