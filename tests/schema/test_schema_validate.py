@@ -34,6 +34,17 @@ def test_scenario_summary(at_root: Path) -> None:
     assert report.summary["cylinders"] + report.summary["boxes"] == 15
 
 
+def test_scenario_summary_lists_the_generated_objects(at_root: Path) -> None:
+    report = validate_path("scenarios/shelf-30.yaml")
+    s = report.summary
+    assert s["layout"] == "rows" and s["grasps"] == ["side"] and s["ceiling"] == 0.18
+    listed = s["generated_objects"]
+    scenario = report.loaded.scenario  # type: ignore[union-attr]
+    assert [o["id"] for o in listed] == [o.id for o in scenario.objects]
+    assert all(tuple(o["position"]) == obj.position for o, obj in zip(listed, scenario.objects))
+    assert "generated_objects" not in validate_path("scenarios/blocked-target.yaml").summary
+
+
 def test_andor_by_suffix_and_by_format(at_root: Path, tmp_path: Path) -> None:
     report = validate_path("tests/fixtures/andor/shared/tmp-idan-clutter.txt")
     assert report.kind is FileKind.ANDOR and report.summary["goal"] == "done"
