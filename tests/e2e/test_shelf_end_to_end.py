@@ -30,7 +30,7 @@ def test_shelf_target_is_retrieved_after_the_object_in_front_goes_to_storage() -
     assert inside(scenario.goal, positions["red"])
     # the object in front of the target was in the way of every side approach: it went to storage
     assert report.rearranged == ["front"] and inside(scenario.storage, positions["front"])
-    assert inside(scenario.table, positions["side"])
+    assert inside(scenario.table, positions["left"]) and inside(scenario.table, positions["right"])
     # every pick was a side grasp: top grasps are impossible beneath the board
     picks = [e.ack.message for e in report.events if type(e).__name__ == "Acknowledged"
              and e.ack.task.skill == "pick" and e.ack.ok]

@@ -40,7 +40,7 @@ SIDE_HEADINGS = tuple(math.radians(d) for d in (0, -15, 15, -30, 30, -45, 45, -6
 # A horizontal hand's wrist reaches about 6 cm below its axis: lower side grasps put it into the
 # table (measured: 8 mm deep at 5.3 cm on a 9.6 cm box, clear at 6.5 cm).
 LOWEST_SIDE_GRASP = 0.065
-SHELF_EXIT_MARGIN = 0.01  # a carried object leaves the board's footprint by this much before it lifts
+SHELF_EXIT_MARGIN = 0.03  # a carried object leaves the board's footprint by this much before it lifts
 # Out from under the board nothing stands in front of the shelf: a short lift frees the object from
 # the shelf's edge, and the motion planner does the rest (a full LIFT_HEIGHT there put the left
 # arm into the right hand, waiting at home, for objects right of the middle)
@@ -127,7 +127,10 @@ def _exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, 
 
 
 def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard) -> Grasp:
-    """The side grasp carrying out beneath ``board``: rise, retreat along the approach, then a short lift."""
+    """The side grasp beneath ``board``: its pre-grasp in front of the board, and the carry out.
+
+    The carried object rises, retreats along the approach until clear of the board, then lifts a little.
+    """
     (gx, gy, gz), orn = grasp.pose
     a = grasp.approach
     norm = math.hypot(a[0], a[1])
@@ -136,7 +139,10 @@ def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard)
     raised = ((gx, gy, gz + SHELF_RISE), orn)
     out = ((gx + bx * retreat, gy + by * retreat, gz + SHELF_RISE), orn)
     lift = ((out[0][0], out[0][1], gz + SHELF_RISE + SHELF_OUT_LIFT), orn)
-    return Grasp(grasp.kind, grasp.pose, grasp.pre_pose, lift, grasp.heading, (raised, out))
+    # The pre-grasp in front of the board, so the motion planner reaches open space and the
+    # straight approach does the rest beneath the board (1 s of planning rarely threaded it).
+    pre = max(PRE_GRASP_BACKOFF, _exit_distance(gx, gy, bx, by, board, SHELF_EXIT_MARGIN))
+    return Grasp(grasp.kind, grasp.pose, grasp.backed_off(pre).pre_pose, lift, grasp.heading, (raised, out))
 
 
 def widths(spec: ObjectSpec, yaw: float) -> list[tuple[float, float]]:
