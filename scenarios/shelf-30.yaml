@@ -1,7 +1,7 @@
 # shelf-30: 30 objects in rows on a shelf, under a board 18 cm above its top, the target in the
-# back rows (as in Nam et al.'s shelves): no hand fits above the objects, so every grasp is from
+# back row (as in Nam et al.'s shelves): no hand fits above the objects, so every grasp is from
 # the side, and every carried object leaves horizontally beneath the board before it lifts.  The
-# board must clear the tallest object (12 cm) by the 2 cm rise and a 1 cm margin, and Baxter's
+# board must clear the tallest object (14.5 cm) by the 2 cm rise and a 1 cm margin, and Baxter's
 # hands in their home pose (down to z = 0.106): its top is at z = 0.095.
 domain: ../domains/baxter-clutter.yaml
 seed: 330                           # planner seed (OMPL's RNG): runs reproduce
@@ -16,7 +16,8 @@ clutter:
   seed: 330
   layout: rows                      # rows across the shelf, filled from the back
   gap: [0.025, 0.030]               # a side grasp needs 25 mm between neighbours across it (measured)
-  target: back                      # the target in the two back rows, near the middle
-  height: [0.08, 0.12]              # shelf objects are shorter: the board is low
+  target: back                      # the target in the back row, near the middle
+  height: [0.12, 0.145]             # tall enough that a hand taking one from above (a handover)
+                                    # clears the fingers holding it from the side
   radius: [0.015, 0.018]            # and slimmer, so that two rows of 15 fill the shelf: a third
   box_side: [0.025, 0.030]          # row at x 0.64 would be too close for a horizontal hand
