@@ -11,7 +11,9 @@ import time
 from dataclasses import dataclass
 from typing import Callable
 
-from tmp_idan_cli.schema.scenario import Scenario
+from tmp_idan_cli.errors import SemanticError
+from tmp_idan_cli.perception.protocol import PerceptionSettings
+from tmp_idan_cli.schema.scenario import PerceptionMode, Scenario
 from tmp_idan_cli.schema.scenario_loader import LoadedScenario
 from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.trace.report import EventLog, FinalScene, RunReport
@@ -26,6 +28,7 @@ class PlanOptions:
     selection: str | None = None
     planner: str | None = None
     gui: bool = False
+    perception: str | None = None  # truth | camera: the scenario's perception mode, overridden
 
 
 def effective_scenario(loaded: LoadedScenario, options: PlanOptions) -> Scenario:
@@ -36,7 +39,14 @@ def effective_scenario(loaded: LoadedScenario, options: PlanOptions) -> Scenario
         updates["seed"] = options.seed
     if options.depth_limit is not None:
         updates["limits"] = scenario.limits.model_copy(update={"depth": options.depth_limit})
+    if options.perception is not None:
+        updates["perception"] = scenario.perception.model_copy(update={"mode": PerceptionMode(options.perception)})
     return scenario.model_copy(update=updates) if updates else scenario
+
+
+def perception_settings(scenario: Scenario) -> PerceptionSettings:
+    p = scenario.perception
+    return PerceptionSettings(p.mode.value, p.depth_noise, scenario.seed if p.seed is None else p.seed)
 
 
 def final_scene(perception, target: str) -> FinalScene:  # type: ignore[no-untyped-def]
@@ -63,7 +73,9 @@ def plan_scenario(
 ) -> RunReport:
     """Retrieve the scenario's target: grow the AND/OR graph network online against the simulator."""
     from tmp_idan_cli.motion.planners import DEFAULT_PLANNER
+    from tmp_idan_cli.perception.measure import NoTableInView
     from tmp_idan_cli.task_planner.loop import run_plan
+    from tmp_idan_cli.trace.perception_events import FirstSeenEvents, target_not_seen
     from tmp_idan_cli.tmp_interface.interface import TmpInterface
 
     started = time.perf_counter()
@@ -77,17 +89,25 @@ def plan_scenario(
         if observer is not None:
             observer(event)
 
-    with TmpInterface(scenario, planner=planner, gui=options.gui, cancel=cancel) as tmpi:
+    seen = FirstSeenEvents(observe)
+    try:
+        tmpi = TmpInterface(scenario, planner=planner, gui=options.gui, cancel=cancel,
+                            perception=perception_settings(scenario), on_first_seen=seen)
+    except NoTableInView as exc:
+        raise _no_table_problem(loaded, str(exc)) from None
+    with tmpi:
         result = run_plan(
             loaded.domain.domain,
             tmpi.knowledge,
             tmpi,
             depth_limit=scenario.limits.depth,
             strategy=selection,
-            observer=observe,
+            observer=seen.track,
             cancel=cancel,
         )
-        scene = final_scene(tmpi.perception, scenario.target)
+        result = target_not_seen(result, tmpi.perception)
+        scene = final_scene(tmpi.truth, scenario.target)
+        perception = tmpi.perception.quality()
     return RunReport(
         scenario=loaded.path,
         seed=scenario.seed,
@@ -97,4 +117,15 @@ def plan_scenario(
         final_scene=scene,
         events=tuple(log.events),
         wall_s=time.perf_counter() - started,
+        perception=perception,
     )
+
+
+def _no_table_problem(loaded: LoadedScenario, message: str) -> SemanticError:
+    """A camera that sees no table is bad input: point at the scenario's table (or its file)."""
+    from tmp_idan_cli.schema.yaml_positions import load_yaml
+
+    doc = load_yaml(loaded.path)
+    key = ("table",) if isinstance(doc.data, dict) and "table" in doc.data else ()
+    return SemanticError([doc.problem(key, f"perception: camera: {message}; the head camera looks at "
+                                           "the default table's place (x 0.45..0.80, |y| ≤ 0.45)")])

@@ -5,15 +5,34 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING, Callable, Sequence
 
-from tmp_idan_cli.perception.scene_perception import Location, Observation, ObjectObservation, ScenePerception
+from tmp_idan_cli.perception.scene_perception import Location, Observation, ObjectObservation
 from tmp_idan_cli.schema.domain import Arm, CostTerm
 
 if TYPE_CHECKING:
+    from tmp_idan_cli.perception.protocol import Perception
     from tmp_idan_cli.world.planning_world import PlanningWorld
+    from tmp_idan_cli.world.specs import ObjectSpec
 
 ReachTest = Callable[[ObjectObservation, Arm], bool]
 
 BASE_ORIGIN = (0.0, 0.0)
+# The planning world's collision bodies of measured objects are this much wider on every side than
+# the camera's estimate: above the largest error measured on clutter-64 (2.2 mm, no depth noise).
+SAFETY_MARGIN = 0.003
+
+
+def padded(spec: ObjectSpec, margin: float = SAFETY_MARGIN) -> ObjectSpec:
+    """The collision body of an estimated object: ``margin`` added on every side.
+
+    Not on the height: the body stands on the measured table top, and one grown downwards would
+    sink into the table, which the lift's collision check reports once the object is carried.
+    """
+    from dataclasses import replace
+
+    if spec.shape == "box" and spec.size:
+        sx, sy, sz = spec.size
+        return replace(spec, size=(sx + 2 * margin, sy + 2 * margin, sz))
+    return replace(spec, radius=spec.radius + margin)
 
 
 class KnowledgeBase:
@@ -21,9 +40,14 @@ class KnowledgeBase:
 
     ``reach_test`` (supplied by the TMP interface, which knows grasps and IK) answers whether an arm
     could grasp an object with nothing in the way; answers are cached per object pose.
+
+    Only the objects perception has seen are known (every one with ``truth``).  While the target
+    is unseen it is assumed reachable, is no candidate, and ``target_distance`` measures the
+    distance to the nearest table area hidden from the camera: the objects that could hide the
+    target are cleared first.
     """
 
-    def __init__(self, perception: ScenePerception, target: str, reach_test: ReachTest | None = None):
+    def __init__(self, perception: Perception, target: str, reach_test: ReachTest | None = None):
         self.perception = perception
         self._target = target
         self._order = [o.id for o in perception.scene.objects]
@@ -42,7 +66,9 @@ class KnowledgeBase:
         for arm, a in obs.arms.items():
             world.set_arm(arm, a.joints)
             world.set_fingers(arm, a.fingers)
-        world.sync_objects({oid: (o.position, o.orientation) for oid, o in obs.objects.items()})
+        # Measured objects are sized from their estimates, with the safety margin; truth's are exact.
+        specs = [padded(o.spec) for o in obs.objects.values()] if self.perception.mode != "truth" else []
+        world.sync_objects({oid: (o.position, o.orientation) for oid, o in obs.objects.items()}, specs)
         # Detach before attaching: after a handover the giver's release must not undo the taker's hold.
         for arm, a in obs.arms.items():
             if a.holding is None:
@@ -55,6 +81,10 @@ class KnowledgeBase:
     # ----- facts ---------------------------------------------------------------------------------
     def obj(self, object_id: str) -> ObjectObservation:
         return self.observation.objects[object_id]
+
+    def knows(self, object_id: str) -> bool:
+        """Whether perception has seen the object (always, with ``truth``)."""
+        return object_id in self.observation.objects
 
     def location(self, object_id: str) -> Location:
         return self.obj(object_id).location
@@ -69,7 +99,7 @@ class KnowledgeBase:
         return self.observation.arms[arm].gripper_position
 
     def objects_in(self, where: Location) -> list[ObjectObservation]:
-        return [self.obj(o) for o in self._order if self.obj(o).location is where]
+        return [self.obj(o) for o in self._order if self.knows(o) and self.obj(o).location is where]
 
     # ----- SceneView -----------------------------------------------------------------------------
     @property
@@ -77,7 +107,7 @@ class KnowledgeBase:
         return self._target
 
     def movable_objects(self) -> Sequence[str]:
-        return [o for o in self._order if self.obj(o).location is Location.TABLE]
+        return [o for o in self._order if self.knows(o) and self.obj(o).location is Location.TABLE]
 
     def cost_term(self, term: CostTerm, object_id: str) -> float:
         o = self.obj(object_id)
@@ -92,13 +122,16 @@ class KnowledgeBase:
             # A characteristic size: footprint diameter times height (m^2), larger is harder.
             return 2 * o.spec.footprint_radius * o.spec.full_height
         if term is CostTerm.TARGET_DISTANCE:
+            if not self.knows(self._target):
+                hidden = self.observation.hidden
+                return min((math.dist((x, y), h) for h in hidden), default=0.0)
             t = self.obj(self._target).position
             return math.dist((x, y), (t[0], t[1]))
         raise ValueError(f"unknown cost term {term!r}")
 
     def reachable(self, object_id: str, arm: Arm) -> bool:
-        if self.reach_test is None:
-            return True
+        if self.reach_test is None or not self.knows(object_id):
+            return True  # an unseen target: unknown until found, so it is searched for
         o = self.obj(object_id)
         key = (object_id, arm, tuple(round(v, 3) for v in (*o.position, o.yaw)))
         if key not in self._reach_cache:

@@ -56,8 +56,10 @@ class ArmObservation:
 
 @dataclass(frozen=True)
 class Observation:
-    objects: dict[str, ObjectObservation]
+    objects: dict[str, ObjectObservation]  # the objects known: every one for truth, those seen for the camera
     arms: dict[Arm, ArmObservation]
+    # Table points (x, y) hidden from the camera where an unseen object could stand (camera only).
+    hidden: tuple[tuple[float, float], ...] = ()
 
 
 def _tilt(q: Quat) -> float:
@@ -72,7 +74,13 @@ def _rests_on(region: RegionSpec, spec: ObjectSpec, pos: Vec3) -> bool:
 
 
 class ScenePerception:
-    """Answers what the simulator shows whenever asked: no state is kept between calls."""
+    """Answers what the simulator shows whenever asked: no state is kept between calls.
+
+    The ``truth`` perception (the default): ids, shapes, sizes and poses straight from the
+    simulator and the scenario, every object known from the start, hidden or not.
+    """
+
+    mode = "truth"
 
     def __init__(self, sim: Simulation, scene: SceneSpec):
         self.sim = sim
@@ -102,6 +110,12 @@ class ScenePerception:
     def observe_arm(self, arm: Arm) -> ArmObservation:
         pos, orn = self.sim.gripper_pose(arm)
         return ArmObservation(self.sim.arm_config(arm), pos, orn, self.sim.finger_positions(arm), self.sim.holding(arm))
+
+    def quality(self) -> dict[str, object]:
+        return {"mode": self.mode}
+
+    def close(self) -> None:
+        pass
 
     def observe(self) -> Observation:
         return Observation(

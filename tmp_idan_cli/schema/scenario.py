@@ -164,6 +164,26 @@ class Clutter(_Frozen):
     spread: Positive | None = 0.06
 
 
+class PerceptionMode(str, Enum):
+    """``truth``: the simulator's state; ``camera``: what Baxter's head camera measures."""
+
+    TRUTH = "truth"
+    CAMERA = "camera"
+
+
+class Perception(_Frozen):
+    """How the planner learns the scene; ``perception: camera`` is short for ``{mode: camera}``."""
+
+    mode: PerceptionMode = Field(
+        PerceptionMode.TRUTH,
+        description="truth (default): every object known exactly from the start, as in the paper's "
+        "experiments; camera: objects enter the knowledge base once the head camera sees them, measured")
+    depth_noise: Annotated[float, Field(strict=True, ge=0, le=0.05, allow_inf_nan=False)] = Field(
+        0.0, description="standard deviation (m) of seeded Gaussian noise added to the camera's depth")
+    seed: Annotated[int, Field(strict=True)] | None = Field(
+        None, description="seed of the depth noise; default: the scenario's seed")
+
+
 class _ScenarioBase(_Frozen):
     domain: str  # relative to the scenario file
     seed: Annotated[int, Field(strict=True)] = 0
@@ -173,6 +193,12 @@ class _ScenarioBase(_Frozen):
     limits: Limits = Limits()
     selection: Selection = Selection.PAPER
     description: str | None = None
+    perception: Perception = Field(Perception(), description="truth | camera, or {mode, depth_noise, seed}")
+
+    @field_validator("perception", mode="before")
+    @classmethod
+    def _perception_shorthand(cls, value: Any) -> Any:
+        return {"mode": value} if isinstance(value, str) else value
 
 
 class ScenarioFile(_ScenarioBase):

@@ -17,6 +17,7 @@ class PlanStatus(str, Enum):
     TARGET_UNREACHABLE = "target_unreachable"  # no arm could reach the target even on a clear table
     NO_FEASIBLE_STATE = "no_feasible_state"  # two graphs in a row on one configuration had no candidate left
     INTERRUPTED = "interrupted"  # cancelled (Ctrl-C); the result holds what was done so far
+    TARGET_NOT_SEEN = "target_not_seen"  # perception: camera never saw the target, even with the table cleared
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ from tmp_idan_cli.knowledge.knowledge_base import KnowledgeBase
 from tmp_idan_cli.motion.path_check import densify
 from tmp_idan_cli.motion.planners import DEFAULT_PLANNER
 from tmp_idan_cli.motion.protocol import resolution_of
+from tmp_idan_cli.perception.protocol import FirstSeen, PerceptionSettings, make_perception
 from tmp_idan_cli.perception.scene_perception import ObjectObservation, ScenePerception
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
@@ -33,16 +34,21 @@ class TmpInterface:
     """
 
     def __init__(self, scenario: Any, *, planner: str = DEFAULT_PLANNER, gui: bool = False,
-                 cancel: Callable[[], bool] | None = None):
+                 cancel: Callable[[], bool] | None = None, perception: PerceptionSettings = PerceptionSettings(),
+                 on_first_seen: FirstSeen | None = None):
         self.scene: SceneSpec = scenario if isinstance(scenario, SceneSpec) else scene_spec(scenario)
         self.sim = Simulation(self.scene, gui=gui)
+        self.perception: Any = None
         try:
-            self.world = PlanningWorld(self.scene)
+            # The planning copy holds only what perception reports: with the camera, nothing yet.
+            measured = perception.mode != "truth"
+            self.world = PlanningWorld(replace(self.scene, objects=()) if measured else self.scene)
         except BaseException:
             self.sim.close()  # a failed set-up must not leave a physics client behind
             raise
         try:
-            self.perception = ScenePerception(self.sim, self.scene)
+            self.truth = ScenePerception(self.sim, self.scene)  # the simulator's view, for the final scene
+            self.perception = make_perception(self.sim, self.scene, perception, on_first_seen)
             self.knowledge = KnowledgeBase(self.perception, self.scene.target, reach_test=self._reach_test)
             self.toolkit = MotionToolkit(self.world, self.sim, self.knowledge, planner=planner,
                                          limits=self.scene.limits, seed=self.scene.seed, cancel=cancel)
@@ -60,6 +66,8 @@ class TmpInterface:
 
     def close(self) -> None:
         try:
+            if self.perception is not None:
+                self.perception.close()
             self.world.close()
         finally:
             self.sim.close()
@@ -93,7 +101,7 @@ class TmpInterface:
 
         kb = self.knowledge
         kb.refresh()
-        if kb.location(self.scene.target) is not Location.TABLE:
+        if not kb.knows(self.scene.target) or kb.location(self.scene.target) is not Location.TABLE:
             return []
         key = tuple((oid, o.location, tuple(round(v, 3) for v in o.position)) for oid, o in kb.observation.objects.items())
         if self._blockers_cache is None or self._blockers_cache[0] != key:

@@ -77,6 +77,12 @@ class TraceRenderer:
         message = f" — {ack.message}" if ack.message else ""
         self._print(f"ack [{style}]{ack.status.value}[/]{message}", 2)
 
+    def _on_ObjectFirstSeen(self, e: Any) -> None:
+        x, y, _ = e.position
+        size = " × ".join(f"{1000 * v:.0f}" for v in e.size)
+        self._print(f"[magenta]seen[/] {e.object_id}: {e.shape} {size} mm at ({x:.3f}, {y:.3f})",
+                    1 if e.graph is not None else 0)
+
     def _on_GraphEnded(self, e: ev.GraphEnded) -> None:
         at = f" at {e.terminal}" if e.terminal else ""
         self._print(f"[bold]G{e.graph} {e.status.value}[/]{at}", 1)

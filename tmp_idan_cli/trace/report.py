@@ -55,6 +55,7 @@ class RunReport:
     final_scene: FinalScene | None
     events: Sequence[ev.PlanEvent] = ()
     wall_s: float = 0.0
+    perception: dict[str, Any] | None = None  # which perception ran and, for the camera, its measured quality
 
     @property
     def rearranged(self) -> list[str]:
@@ -87,6 +88,7 @@ class RunReport:
             "graphs": c.graphs,
             "wall_s": self.wall_s,
             "final_scene": self.final_scene.to_json() if self.final_scene else None,
+            "perception": self.perception,
         }
         if with_events:
             data["events"] = [e.to_json() for e in self.events]

@@ -19,6 +19,10 @@ PENETRATION_TOLERANCE = 1e-3  # contacts shallower than this are resting contact
 HELD_MASS = 0.1  # two mass-0 bodies never report contacts: a carried object needs some mass
 
 
+def _dimensions(spec: ObjectSpec) -> tuple[object, ...]:
+    return (spec.shape, spec.radius, spec.height, spec.size)
+
+
 @dataclass
 class _Held:
     object_id: str
@@ -98,12 +102,20 @@ class PlanningWorld(ClientQueries):
 
     def sync_objects(self, poses: dict[str, Pose], specs: Iterable[ObjectSpec] = ()) -> None:
         """Put every known object at its perceived pose; objects not listed are parked far away."""
+        held = {h.object_id for h in self._held.values()}
         for spec in specs:
+            known = self.specs.get(spec.id)
+            resized = known is not None and _dimensions(known) != _dimensions(spec) and spec.id not in held
+            if resized:  # a measured object's size estimate improved: rebuild its body
+                body = self.bodies.objects.pop(spec.id)
+                del self._object_of_body[body]
+                self.p.removeBody(body, physicsClientId=self.client)
             if spec.id not in self.bodies.objects:
                 body = create_object(self.p, self.client, spec, [0, 0, -20], (0, 0, 0, 1), mass=0.0, visuals=False)
                 self.bodies.objects[spec.id] = body
                 self._object_of_body[body] = spec.id
-            self.specs[spec.id] = spec
+            if resized or known is None:
+                self.specs[spec.id] = spec
         for oid, body in self.bodies.objects.items():
             pos, orn = poses.get(oid, ((0.0, 0.0, -20.0 - body), (0.0, 0.0, 0.0, 1.0)))
             self.p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.client)

@@ -32,6 +32,12 @@ def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
             show_default=True,
             help="OMPL geometric planner for every motion query.",
         ),
+        click.option(
+            "--perception",
+            type=click.Choice(["truth", "camera"]),
+            help="How the scene is known: the simulator's truth, or Baxter's head camera (objects "
+            "known once seen). Default: the scenario's 'perception' (truth if absent).",
+        ),
         click.option("--gui", is_flag=True, help="Open the PyBullet window to watch (default: headless)."),
         click.option("--json", "as_json", is_flag=True, help="Print the report as JSON (events included)."),
         debug_option,

@@ -1,0 +1,166 @@
+"""Scene perception: the ``camera`` perception — what the knowledge base learns from the head camera.
+
+Algorithm 1's RequestSP: every observation takes a new picture (when the simulation has moved on
+since the last one) and measures every object it shows.  An object enters the knowledge base the
+first time it is seen, with its measured position, yaw and size; an object hidden behind taller
+ones stays unknown until a removal reveals it.  Ids come from the detector (the segmentation
+mask's instances) and so stay stable across frames.  After that:
+
+- an object seen now takes the new measurement; its size is the one measured in the view that
+  showed most of its top face (a size does not change; an occluded view underestimates it);
+- an object in a gripper is where the arm's kinematics put it (read from the simulator), as is an
+  object released out of the camera's view (storage and goal lie beside the table): the robot
+  knows where it put it down;
+- an object seen before and hidden now keeps its last measurement.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import TYPE_CHECKING, Any
+
+from tmp_idan_cli.perception.head_camera import HeadCamera
+from tmp_idan_cli.perception.measure import Measurement, measure_frame
+from tmp_idan_cli.perception.quality import QualityLog
+from tmp_idan_cli.perception.scene_perception import Location, ObjectObservation, Observation, ScenePerception
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.world.specs import ObjectSpec, SceneSpec
+
+if TYPE_CHECKING:
+    from tmp_idan_cli.perception.head_camera import Frame
+    from tmp_idan_cli.perception.protocol import FirstSeen
+    from tmp_idan_cli.world.simulation import Simulation
+
+FALLEN_HEIGHT_RATIO = 0.6  # a top this much lower than the object's height: it lies on its side
+# The search for an unseen object: table points hidden from the camera at this height above the
+# top, with room for an object 2 cm across (one grid cell kept free around each point).
+PROBE_HEIGHT = 0.04
+GRID_STEP = 0.01
+HIDDEN_BY = 0.01  # m: something this much nearer along the ray hides the point
+
+
+class CameraPerception:
+    mode = "camera"
+
+    def __init__(self, sim: Simulation, scene: SceneSpec, *, depth_noise: float = 0.0, seed: int = 0,
+                 on_first_seen: FirstSeen | None = None):
+        self.sim, self.scene = sim, scene
+        self.truth = ScenePerception(sim, scene)  # held objects, placements out of view, the error metrics
+        self.camera = HeadCamera(sim, scene, depth_noise=depth_noise, seed=seed)
+        self.depth_noise = depth_noise
+        self.shapes = {o.id: o.shape for o in scene.objects}
+        self.on_first_seen = on_first_seen
+        self.known: dict[str, ObjectObservation] = {}
+        self.best: dict[str, Measurement] = {}  # the view with the most top-face pixels, per object
+        self.moved_unseen: set[str] = set()  # handled by the robot since the camera last saw them
+        self.first_seen: dict[str, int] = {}  # object → index of the observation that first showed it
+        self.log = QualityLog(total=len(scene.objects))
+        self.observations = 0
+        self.frame: Frame | None = None
+        self._frame_key: tuple[Any, ...] | None = None
+        self._last: Observation | None = None
+
+    def close(self) -> None:
+        self.camera.close()
+
+    def quality(self) -> dict[str, Any]:
+        return self.log.to_json(self.mode, self.depth_noise)
+
+    def seen(self, object_id: str) -> bool:
+        return object_id in self.first_seen
+
+    # ----- one observation ----------------------------------------------------------------------
+    def observe(self) -> Observation:
+        sim = self.sim
+        held = {oid: arm for arm in Arm if (oid := sim.holding(arm)) is not None}
+        key = (sim.sim_time, tuple(sorted(held)))
+        arms = {arm: self.truth.observe_arm(arm) for arm in Arm}  # proprioception, not the camera
+        if self._last is not None and key == self._frame_key:
+            return Observation(self._last.objects, arms, self._last.hidden)  # nothing moved: same picture
+        started = time.perf_counter()
+        self.camera.mirror(sim, set(held))
+        frame = self.camera.capture()
+        measured = measure_frame(self.camera, frame, self.shapes, self.depth_noise)
+        self.log.observation_s.append(time.perf_counter() - started)
+        objects: dict[str, ObjectObservation] = {}
+        newly_seen: list[str] = []
+        for spec in self.scene.objects:
+            oid = spec.id
+            if oid in held:
+                self.moved_unseen.add(oid)
+                objects[oid] = self._proprioceptive(oid)
+            elif oid in measured.objects:
+                self.moved_unseen.discard(oid)
+                objects[oid] = self._from_measurement(measured.objects[oid], measured.table_z)
+                if oid not in self.first_seen:
+                    self.first_seen[oid] = self.observations
+                    newly_seen.append(oid)
+            elif oid in self.moved_unseen and oid in self.known:
+                objects[oid] = self._proprioceptive(oid)
+            elif oid in self.known:
+                objects[oid] = self.known[oid]
+        if self.observations == 0:
+            self.log.seen_at_start = len(measured.objects)
+            self.log.target_seen_at_start = self.scene.target in measured.objects
+        self.observations += 1
+        self.known = objects
+        self.frame, self._frame_key = frame, key
+        hidden = self._hidden_table(frame, objects, measured.table_z) if self.scene.target not in objects else ()
+        self._last = Observation(objects, arms, hidden)
+        for oid in newly_seen:
+            if self.on_first_seen is not None:
+                self.on_first_seen(oid, objects[oid])
+        return self._last
+
+    def _proprioceptive(self, oid: str) -> ObjectObservation:
+        """The simulator's pose of an object the robot handled, with the size the camera measured."""
+        truth = self.truth.observe_object(oid)
+        known = self.known.get(oid)
+        spec = known.spec if known is not None else truth.spec
+        return ObjectObservation(spec, truth.position, truth.orientation, truth.yaw, truth.tilt,
+                                 self.truth.classify(spec, truth.position, truth.orientation, truth.held_by),
+                                 truth.held_by)
+
+    def _from_measurement(self, m: Measurement, table_z: float) -> ObjectObservation:
+        best = self.best.get(m.object_id)
+        if best is None or m.top_pixels > best.top_pixels:
+            best = self.best[m.object_id] = m
+        truth_spec = self.scene.object(m.object_id)
+        if m.shape == "box":
+            lo, hi = sorted(best.size)
+            extents = (hi, lo) if m.size[0] >= m.size[1] else (lo, hi)  # the current view's orientation
+            spec = ObjectSpec(m.object_id, "box", m.center, size=(extents[0], extents[1], best.height), yaw=m.yaw,
+                              color=truth_spec.color, mass=truth_spec.mass)
+        else:
+            spec = ObjectSpec(m.object_id, "cylinder", m.center, radius=best.radius, height=best.height,
+                              color=truth_spec.color, mass=truth_spec.mass)
+        position = (m.center[0], m.center[1], table_z + best.height / 2)
+        orientation = (0.0, 0.0, math.sin(m.yaw / 2), math.cos(m.yaw / 2))
+        lying = m.height < FALLEN_HEIGHT_RATIO * best.height
+        location = Location.FALLEN if lying else self.truth.classify(spec, position, orientation, None)
+        true_pos, _ = self.sim.object_pose(m.object_id)
+        self.log.measured(spec, position, truth_spec, true_pos)
+        return ObjectObservation(spec, position, orientation, m.yaw, math.pi / 2 if lying else 0.0, location)
+
+    def _hidden_table(self, frame: Frame, objects: dict[str, ObjectObservation], table_z: float) -> tuple[tuple[float, float], ...]:
+        """Table points where an unseen object could stand: hidden from the camera, not under a known object."""
+        import numpy as np
+
+        table = self.scene.table
+        xs = np.arange(table.center[0] - table.size[0] / 2, table.center[0] + table.size[0] / 2, GRID_STEP)
+        ys = np.arange(table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2, GRID_STEP)
+        gx, gy = np.meshgrid(xs, ys, indexing="ij")
+        points = np.c_[gx.ravel(), gy.ravel(), np.full(gx.size, table_z + PROBE_HEIGHT)]
+        col, row, depth = self.camera.project(points)
+        hidden = np.zeros(len(points), dtype=bool)
+        inside = (col >= 0) & (col < frame.depth.shape[1]) & (row >= 0) & (row < frame.depth.shape[0])
+        hidden[inside] = frame.depth[row[inside], col[inside]] < depth[inside] - HIDDEN_BY
+        for o in objects.values():
+            if o.location is Location.TABLE:
+                near = np.hypot(points[:, 0] - o.position[0], points[:, 1] - o.position[1])
+                hidden &= near > o.spec.footprint_radius + GRID_STEP
+        grid = hidden.reshape(gx.shape)
+        padded = np.pad(grid, 1, constant_values=False)
+        roomy = grid & padded[:-2, 1:-1] & padded[2:, 1:-1] & padded[1:-1, :-2] & padded[1:-1, 2:]
+        return tuple((float(x), float(y)) for x, y in points[roomy.ravel(), :2])

@@ -1,0 +1,137 @@
+"""Scene perception: Baxter's head RGB-D camera, rendered headless by PyBullet's tiny renderer.
+
+The camera sits at the URDF's ``head_camera_link`` (head pan 0).  The URDF tilts that link only
+10° below the horizon, which frames the wall behind the table; the camera here is tilted further
+down so that its optical axis meets the centre of the default table, as Baxter's head would nod
+to watch its workspace.  The intrinsics are fixed (640×400, 48° vertical field of view, about 71°
+horizontal): the default table fills the image; the storage and goal pads beside the arms do not.
+
+Rendering happens in a camera-only physics client holding the table, the stands and the objects,
+whose poses are copied from the simulation before every picture.  The robot is not rendered:
+its meshes would cost about 0.2 s a picture, and the arms rest beside the table between actions
+(on a real robot they would occlude part of it; here they never do).  Objects held in a gripper
+are not rendered either.  ``segmentation`` is PyBullet's mask of body ids: it stands in for a
+learned object detector (instance and class); everything metric comes from the depth image.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from tmp_idan_cli.world.quiet import import_pybullet, quiet
+from tmp_idan_cli.world.scene_builder import build_scene
+from tmp_idan_cli.world.specs import DEFAULT_TABLE, SceneSpec
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from tmp_idan_cli.world.simulation import Simulation
+
+WIDTH, HEIGHT = 640, 400
+VERTICAL_FOV_DEG = 48.0
+NEAR, FAR = 0.2, 2.5  # m: the depth buffer's clipping planes
+CAMERA_LINK = "head_camera_link"
+# The optical axis meets the default table's top at its centre: a fixed tilt, not one per scenario.
+AIM = (DEFAULT_TABLE.center[0], DEFAULT_TABLE.center[1], DEFAULT_TABLE.height)
+PARKED = (0.0, 0.0, -30.0)  # where an object that must not be rendered waits, far below the floor
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One RGB-D picture: metric depth along the optical axis and the detector's instance mask."""
+
+    rgb: np.ndarray  # H×W×3 uint8
+    depth: np.ndarray  # H×W float64, metres along the optical axis (seeded noise included)
+    segmentation: np.ndarray  # H×W int: body id of the camera client, -1 for nothing
+
+
+class HeadCamera:
+    """Renders the simulated scene from the head camera; ``rays`` back-project pixels to the base frame."""
+
+    def __init__(self, sim: Simulation, scene: SceneSpec, *, depth_noise: float = 0.0, seed: int = 0):
+        import numpy as np
+
+        self.np = np
+        self.p = p = import_pybullet()
+        link = sim.ix.link_index[CAMERA_LINK]
+        state = p.getLinkState(sim.robot, link, computeForwardKinematics=True, physicsClientId=sim.client)
+        self.eye = np.array(state[4], dtype=float)
+        with quiet():
+            self.client = p.connect(p.DIRECT)
+        try:
+            self.bodies = build_scene(p, self.client, scene, dynamic_objects=False, visuals=True)
+            # The ground plane is out of the table's frame but costs 2/3 of the render time.
+            p.removeBody(self.bodies.ground, physicsClientId=self.client)
+        except BaseException:
+            self.close()
+            raise
+        self.object_of_body = {b: oid for oid, b in self.bodies.objects.items()}
+        self.view = p.computeViewMatrix(self.eye.tolist(), list(AIM), [1, 0, 0], physicsClientId=self.client)
+        self.projection = p.computeProjectionMatrixFOV(VERTICAL_FOV_DEG, WIDTH / HEIGHT, NEAR, FAR,
+                                                       physicsClientId=self.client)
+        self.depth_noise = depth_noise
+        self.rng = np.random.default_rng(seed)
+        self.view_matrix = np.array(self.view, dtype=float).reshape(4, 4).T  # world → camera (OpenGL)
+        self.projection_matrix = np.array(self.projection, dtype=float).reshape(4, 4).T
+        self.rays = self._pixel_rays()
+
+    def close(self) -> None:
+        with contextlib.suppress(Exception):
+            self.p.disconnect(physicsClientId=self.client)
+
+    def _pixel_rays(self) -> np.ndarray:
+        """H×W×3 directions in the base frame, scaled so that one unit of depth is one metre along the axis."""
+        np = self.np
+        # The tiny renderer samples a column at its left edge and a row at its middle: measured, these
+        # offsets leave no bias in the fitted centres (half a pixel either way is a 0.9 mm bias).
+        u = np.arange(WIDTH) / WIDTH * 2 - 1
+        v = 1 - (np.arange(HEIGHT) + 0.5) / HEIGHT * 2
+        x = u[None, :] / self.projection_matrix[0, 0]
+        y = v[:, None] / self.projection_matrix[1, 1]
+        cam = np.stack(np.broadcast_arrays(x, y, -np.ones((HEIGHT, WIDTH))), axis=-1)
+        rotation = self.view_matrix[:3, :3].T  # camera → world
+        return cam @ rotation.T
+
+    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Pixel column, row and axial depth of base-frame points (N×3)."""
+        np = self.np
+        homogeneous = np.c_[points, np.ones(len(points))]
+        cam = homogeneous @ self.view_matrix.T
+        clip = cam @ self.projection_matrix.T
+        ndc = clip[:, :2] / clip[:, 3:4]
+        col = ((ndc[:, 0] + 1) / 2 * WIDTH).astype(int)
+        row = ((1 - ndc[:, 1]) / 2 * HEIGHT).astype(int)
+        return col, row, -cam[:, 2]
+
+    def mirror(self, sim: Simulation, hidden: set[str]) -> None:
+        """Copy every object's pose from the simulation; ``hidden`` ones (in a gripper) are parked."""
+        p, c = self.p, self.client
+        for oid, body in self.bodies.objects.items():
+            if oid in hidden:
+                p.resetBasePositionAndOrientation(body, PARKED, (0, 0, 0, 1), physicsClientId=c)
+            else:
+                pos, orn = sim.object_pose(oid)
+                p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=c)
+
+    def capture(self) -> Frame:
+        np, p = self.np, self.p
+        _, _, rgba, buffer, seg = p.getCameraImage(WIDTH, HEIGHT, self.view, self.projection,
+                                                   renderer=p.ER_TINY_RENDERER, physicsClientId=self.client)
+        d = np.asarray(buffer, dtype=float).reshape(HEIGHT, WIDTH)
+        depth = FAR * NEAR / (FAR - (FAR - NEAR) * d)  # the non-linear OpenGL buffer, linearized
+        if self.depth_noise > 0:
+            depth = depth + self.rng.normal(0.0, self.depth_noise, depth.shape)
+        rgb = np.asarray(rgba, dtype=np.uint8).reshape(HEIGHT, WIDTH, 4)[:, :, :3]
+        return Frame(rgb, depth, np.asarray(seg, dtype=np.int64).reshape(HEIGHT, WIDTH))
+
+    def points(self, frame: Frame, mask: Any) -> np.ndarray:
+        """The base-frame points of the masked pixels (N×3): the point cloud, back-projected."""
+        return self.eye + self.rays[mask] * frame.depth[mask][:, None]
+
+    def on_plane(self, mask: Any, z: float) -> np.ndarray:
+        """Where the masked pixels' rays meet the horizontal plane at height ``z`` (N×2)."""
+        rays = self.rays[mask]
+        t = (z - self.eye[2]) / rays[:, 2]
+        return self.eye[:2] + rays[:, :2] * t[:, None]
