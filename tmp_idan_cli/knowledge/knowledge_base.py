@@ -17,8 +17,10 @@ ReachTest = Callable[[ObjectObservation, Arm], bool]
 
 BASE_ORIGIN = (0.0, 0.0)
 # The planning world's collision bodies of measured objects are this much wider on every side than
-# the camera's estimate: above the largest error measured on clutter-64 (2.2 mm, no depth noise).
-SAFETY_MARGIN = 0.003
+# the camera's estimate: the median error measured on clutter-64 (0.9 mm, no depth noise).  3 mm,
+# above the largest error, left the fingers no room in the 1 cm gaps of the dense tables.
+SAFETY_MARGIN = 0.001
+HAND_REACH = 0.03  # m: a gripper frame this close to an object's outline (or top) is around it
 
 
 def padded(spec: ObjectSpec, margin: float = SAFETY_MARGIN) -> ObjectSpec:
@@ -67,7 +69,8 @@ class KnowledgeBase:
             world.set_arm(arm, a.joints)
             world.set_fingers(arm, a.fingers)
         # Measured objects are sized from their estimates, with the safety margin; truth's are exact.
-        specs = [padded(o.spec) for o in obs.objects.values()] if self.perception.mode != "truth" else []
+        specs = [o.spec if self._in_open_hand(o) else padded(o.spec) for o in obs.objects.values()
+                 ] if self.perception.mode != "truth" else []
         world.sync_objects({oid: (o.position, o.orientation) for oid, o in obs.objects.items()}, specs)
         # Detach before attaching: after a handover the giver's release must not undo the taker's hold.
         for arm, a in obs.arms.items():
@@ -77,6 +80,15 @@ class KnowledgeBase:
             if a.holding is not None:
                 # Re-attach at the perceived transform every time: the object may have slipped.
                 world.attach(arm, a.holding)
+
+    def _in_open_hand(self, o: ObjectObservation) -> bool:
+        """Whether a gripper is around the object (just released, or closing on it): no margin then,
+        since the fingers are there by design and the margin would put them inside the body."""
+        x, y, z = o.position
+        half = o.spec.full_height / 2
+        return any(math.dist((x, y), a.gripper_position[:2]) < o.spec.footprint_radius + HAND_REACH
+                   and z - half < a.gripper_position[2] < z + half + HAND_REACH
+                   for a in self.observation.arms.values())
 
     # ----- facts ---------------------------------------------------------------------------------
     def obj(self, object_id: str) -> ObjectObservation:

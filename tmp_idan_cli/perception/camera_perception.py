@@ -34,9 +34,10 @@ if TYPE_CHECKING:
 
 FALLEN_HEIGHT_RATIO = 0.6  # a top this much lower than the object's height: it lies on its side
 # The search for an unseen object: table points hidden from the camera at this height above the
-# top, with room for an object 2 cm across (one grid cell kept free around each point).
+# top, with room for an object 4 cm across (two grid cells hidden on every side of the point).
 PROBE_HEIGHT = 0.04
 GRID_STEP = 0.01
+ROOM_CELLS = 2
 HIDDEN_BY = 0.01  # m: something this much nearer along the ray hides the point
 
 
@@ -90,7 +91,7 @@ class CameraPerception:
             if oid in held:
                 self.moved_unseen.add(oid)
                 objects[oid] = self._proprioceptive(oid)
-            elif oid in measured.objects:
+            elif oid in measured.objects and self._on_watched_table(measured.objects[oid]):
                 self.moved_unseen.discard(oid)
                 objects[oid] = self._from_measurement(measured.objects[oid], measured.table_z)
                 if oid not in self.first_seen:
@@ -112,6 +113,11 @@ class CameraPerception:
             if self.on_first_seen is not None:
                 self.on_first_seen(oid, objects[oid])
         return self._last
+
+    def _on_watched_table(self, m: Measurement) -> bool:
+        """The camera watches the table: an object cut by the image's edge (say, on the storage pad
+        at the picture's corner) is measured from part of it only, and is left to the arm's record."""
+        return not m.at_border and self.scene.table.contains(*m.center)
 
     def _proprioceptive(self, oid: str) -> ObjectObservation:
         """The simulator's pose of an object the robot handled, with the size the camera measured."""
@@ -161,6 +167,12 @@ class CameraPerception:
                 near = np.hypot(points[:, 0] - o.position[0], points[:, 1] - o.position[1])
                 hidden &= near > o.spec.footprint_radius + GRID_STEP
         grid = hidden.reshape(gx.shape)
-        padded = np.pad(grid, 1, constant_values=False)
-        roomy = grid & padded[:-2, 1:-1] & padded[2:, 1:-1] & padded[1:-1, :-2] & padded[1:-1, 2:]
+        # Room for the object searched for: the whole square of ROOM cells around a point is hidden.
+        # (Every object has a small hidden strip behind it; a row of tall ones hides a wide area.)
+        k = ROOM_CELLS
+        padded = np.pad(grid, k, constant_values=False)
+        roomy = grid.copy()
+        for dr in range(-k, k + 1):
+            for dc in range(-k, k + 1):
+                roomy &= padded[k + dr:k + dr + grid.shape[0], k + dc:k + dc + grid.shape[1]]
         return tuple((float(x), float(y)) for x, y in points[roomy.ravel(), :2])

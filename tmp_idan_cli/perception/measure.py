@@ -43,7 +43,8 @@ class Measurement:
     size: tuple[float, float] = (0.0, 0.0)  # boxes: footprint extents along the yaw and across
     yaw: float = 0.0
     top_pixels: int = 0
-    complete: bool = True  # no nearer object cuts off the top face
+    complete: bool = True  # no nearer object cuts off the top face, and the image's edge does not
+    at_border: bool = False  # the object's pixels touch the image's edge: part of it may lie outside
 
 
 @dataclass(frozen=True)
@@ -139,7 +140,7 @@ def _measure_segment(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice]
             edges = outline
         circle = fit_circle(on_plane(edges) if edges is not outline else outline_xy)
         return Measurement(oid, shape, circle.center, height, radius=circle.radius,
-                           top_pixels=int(top.sum()), complete=complete)
+                           top_pixels=int(top.sum()), complete=complete, at_border=at_border)
     rect = min_area_rectangle(outline_xy)
     return Measurement(oid, shape, rect.center, height, size=rect.size,
-                       yaw=rect.yaw, top_pixels=int(top.sum()), complete=complete)
+                       yaw=rect.yaw, top_pixels=int(top.sum()), complete=complete, at_border=at_border)
