@@ -34,11 +34,12 @@ class RunSpec:
     pddl: bool = False  # also run the PDDL baseline on this scenario
     pddl_depth: int = 1
     scenarios_dir: str = str(SCENARIOS_DIR)
+    perception: str = "truth"  # truth | camera (the PDDL baseline always runs on truth)
 
     @property
-    def key(self) -> tuple[int, int, int, str]:
+    def key(self) -> tuple[int, int, int, str, str]:
         """Rows with the same key are the same run: a resumed sweep skips them."""
-        return (self.objects, self.run, self.seed, self.selection)
+        return (self.objects, self.run, self.seed, self.selection, self.perception)
 
 
 def run_seed(base_seed: int, objects: int, run: int) -> int:
@@ -47,10 +48,11 @@ def run_seed(base_seed: int, objects: int, run: int) -> int:
 
 
 def sweep_runs(objects: Sequence[int], runs: int, base_seed: int, selections: Sequence[str],
-               pddl: bool = True, pddl_depth: int = 1) -> list[RunSpec]:
+               pddl: bool = True, pddl_depth: int = 1, perception: str = "truth") -> list[RunSpec]:
     """All runs of a sweep; the PDDL baseline runs once per scenario, with the first selection."""
     return [
-        RunSpec(n, r, run_seed(base_seed, n, r), sel, pddl=pddl and i == 0, pddl_depth=pddl_depth)
+        RunSpec(n, r, run_seed(base_seed, n, r), sel, pddl=pddl and i == 0, pddl_depth=pddl_depth,
+                perception=perception)
         for n in objects for r in range(runs) for i, sel in enumerate(selections)
     ]
 

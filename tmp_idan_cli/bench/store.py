@@ -4,7 +4,7 @@ Both files are rewritten atomically after every finished run, so an interrupted 
 row it finished and a crash never leaves half a file.  ``runs.json`` is the full record (per-graph
 figures, the PDDL baseline's step trace); ``runs.csv`` has the scalar columns, one row per run.
 A re-run with the same ``--out`` reads ``runs.json`` back and skips the runs whose key (objects,
-run, seed, selection) is already there; rows that ended in ``error`` are run again.
+run, seed, selection, perception) is already there; rows that ended in ``error`` are run again.
 """
 
 from __future__ import annotations
@@ -28,15 +28,22 @@ CSV_COLUMNS: tuple[str, ...] = (
     "mp_s", "mp_attempts", "mp_attempt_median_ms", "executions", "execution_s", "wall_s", "peak_rss_mb",
     "pddl_status", "pddl_steps", "pddl_search_s", "pddl_translate_s", "pddl_total_s",
     "pddl_step_search_median_ms", "pddl_step_total_median_ms", "pddl_objects_removed", "pddl_removed",
-    "pddl_geometry_s", "error",
+    "pddl_geometry_s", "perception", "perception_position_error_median_mm", "perception_position_error_max_mm",
+    "perception_size_error_median_mm", "perception_size_error_max_mm", "perception_seen_at_start",
+    "perception_observation_s", "error",
 )
 
 # fields that measure time or memory: they differ between two runs of the same seed by nature
 TIMING_SUFFIXES = ("_s", "_ms", "_mb")
 
 
-def row_key(row: dict[str, Any]) -> tuple[int, int, int, str]:
-    return (int(row["objects"]), int(row["run"]), int(row["seed"]), str(row["selection"]))
+RowKey = tuple[int, int, int, str, str]
+
+
+def row_key(row: dict[str, Any]) -> RowKey:
+    # Rows written before the camera existed ran with the truth perception.
+    return (int(row["objects"]), int(row["run"]), int(row["seed"]), str(row["selection"]),
+            str(row.get("perception", "truth")))
 
 
 def without_timings(value: Any) -> Any:
@@ -55,14 +62,14 @@ class RowStore:
     def __init__(self, out: Path):
         self.out = Path(out)
         self.out.mkdir(parents=True, exist_ok=True)
-        self.rows: dict[tuple[int, int, int, str], dict[str, Any]] = {}
+        self.rows: dict[RowKey, dict[str, Any]] = {}
         path = self.out / JSON_NAME
         if path.is_file():
             for row in json.loads(path.read_text(encoding="utf-8")):
                 if row.get("status") != "error":
                     self.rows[row_key(row)] = row
 
-    def has(self, key: tuple[int, int, int, str]) -> bool:
+    def has(self, key: RowKey) -> bool:
         return key in self.rows
 
     def add(self, row: dict[str, Any]) -> None:

@@ -28,7 +28,8 @@ def peak_rss_mb() -> float:
 def execute_run(spec: RunSpec) -> dict[str, Any]:
     """One row of the sweep; a run that raises becomes a row with ``status: error`` and the reason."""
     started = time.perf_counter()
-    row: dict[str, Any] = {"objects": spec.objects, "run": spec.run, "seed": spec.seed, "selection": spec.selection}
+    row: dict[str, Any] = {"objects": spec.objects, "run": spec.run, "seed": spec.seed, "selection": spec.selection,
+                           "perception": spec.perception}
     try:
         row.update(_our_run(spec))
         row["peak_rss_mb"] = peak_rss_mb()
@@ -53,7 +54,8 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
     loaded = load_run_scenario(spec)
     timeline = Timeline()
     with geometry_timed(timeline):
-        report = plan_scenario(loaded, PlanOptions(selection=spec.selection), observer=timeline)
+        report = plan_scenario(loaded, PlanOptions(selection=spec.selection, perception=spec.perception),
+                               observer=timeline)
     r, c = report.result, report.result.counts
     graphs = timeline.per_graph()
     search = [g.search_s for g in graphs]
@@ -84,11 +86,26 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
         "executions": c.executions,
         "execution_s": c.execution_s,
         "plan_wall_s": report.wall_s,
+        **perception_columns(report.perception),
         "graphs": [
             {"engine_s": g.engine_s, "search_s": g.search_s, "geometry_s": g.geometry_s, "attempts": g.attempts,
              "motion_s": g.motion_s, "executions": g.executions, "execution_s": g.execution_s}
             for g in graphs
         ],
+    }
+
+
+def perception_columns(quality: dict[str, Any] | None) -> dict[str, Any]:
+    """The camera's measured quality as flat columns (none for truth, which measures nothing)."""
+    if not quality or quality.get("mode") == "truth":
+        return {}
+    return {
+        "perception_position_error_median_mm": quality["position_error_mm"]["median"],
+        "perception_position_error_max_mm": quality["position_error_mm"]["max"],
+        "perception_size_error_median_mm": quality["size_error_mm"]["median"],
+        "perception_size_error_max_mm": quality["size_error_mm"]["max"],
+        "perception_seen_at_start": quality["seen_at_start"],
+        "perception_observation_s": quality["observation_s"],
     }
 
 

@@ -67,13 +67,16 @@ class _Progress:
               help="Also solve each scenario with Fast Downward, replanning after every action.")
 @click.option("--pddl-depth", type=click.IntRange(0, 3), default=1, show_default=True,
               help="Levels of blocking relations asked of the geometry for the PDDL problem.")
+@click.option("--perception", type=click.Choice(["truth", "camera"]), default="truth", show_default=True,
+              help="How our runs know the scene: the simulator's truth, or the head camera (its errors and "
+              "time per observation become columns).")
 @click.option("--workers", type=click.IntRange(1), default=1, show_default=True, help="Runs in parallel.")
 @click.option("--executor", type=click.Choice(["process", "dask"]), default="process", show_default=True,
               help="Local worker processes, or a Dask distributed cluster.")
 @click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address (default: a LocalCluster).")
 @debug_option
 def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], out_dir: Path, pddl: bool,
-          pddl_depth: int, workers: int, executor: str, scheduler: str | None) -> None:
+          pddl_depth: int, perception: str, workers: int, executor: str, scheduler: str | None) -> None:
     """Sweep object counts × runs and report the paper's Tables I and II and Fig. 3.
 
     Each run retrieves a target from generated clutter (the shipped scenarios/clutter-N.yaml
@@ -97,7 +100,8 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
 
     if scheduler is not None and executor != "dask":
         raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
-    options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler)
+    options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler,
+                           perception)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     try:
         with Progress(*columns, console=progress_console()) as live:
