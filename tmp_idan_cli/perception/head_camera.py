@@ -3,11 +3,12 @@
 The camera sits at the URDF's ``head_camera_link`` (head pan 0).  The URDF tilts that link only
 10° below the horizon, which frames the wall behind the table; the camera here is tilted further
 down so that its optical axis meets the centre of the default table, as Baxter's head would nod
-to watch its workspace.  The intrinsics are fixed (640×400, 48° vertical field of view, about 71°
-horizontal): the default table fills the image; the storage and goal pads beside the arms do not.
+to watch its workspace.  The intrinsics are fixed (640×260 pixels, 71° × 33°): the default table
+fills the image; the storage and goal pads beside the arms are mostly out of it.
 
 Rendering happens in a camera-only physics client holding the table, the stands and the objects,
-whose poses are copied from the simulation before every picture.  The robot is not rendered:
+whose poses are copied from the simulation before every picture (no ground plane: it lies outside
+the table's frame but cost two thirds of the render time).  The robot is not rendered:
 its meshes would cost about 0.2 s a picture, and the arms rest beside the table between actions
 (on a real robot they would occlude part of it; here they never do).  Objects held in a gripper
 are not rendered either.  ``segmentation`` is PyBullet's mask of body ids: it stands in for a
@@ -17,6 +18,7 @@ learned object detector (instance and class); everything metric comes from the d
 from __future__ import annotations
 
 import contextlib
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -29,8 +31,11 @@ if TYPE_CHECKING:
 
     from tmp_idan_cli.world.simulation import Simulation
 
-WIDTH, HEIGHT = 640, 400
-VERTICAL_FOV_DEG = 48.0
+# 640 columns over a 71° horizontal field of view; 260 rows (33° vertically) hold the table top and
+# objects up to 0.2 m tall: the rows above and below showed only the wall and the table's front.
+WIDTH, HEIGHT = 640, 260
+FOCAL_PIXELS = 449.2
+VERTICAL_FOV_DEG = math.degrees(2 * math.atan(HEIGHT / 2 / FOCAL_PIXELS))
 NEAR, FAR = 0.2, 2.5  # m: the depth buffer's clipping planes
 CAMERA_LINK = "head_camera_link"
 # The optical axis meets the default table's top at its centre: a fixed tilt, not one per scenario.

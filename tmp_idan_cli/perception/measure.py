@@ -20,7 +20,7 @@ if TYPE_CHECKING:
 
     from tmp_idan_cli.perception.head_camera import Frame, HeadCamera
 
-TABLE_MIN_PIXELS = 2000  # fewer table pixels than this (of 256,000): the camera does not see the table
+TABLE_MIN_PIXELS = 2000  # fewer table pixels than this (of 166,400): the camera does not see the table
 MIN_TOP_PIXELS = 12  # an object counts as seen when this much of its top face is in view
 ABOVE_TABLE = 0.005  # m: points lower than this above the table are the table
 OCCLUSION_STEP = 0.01  # m nearer to the camera: a neighbour pixel that hides part of the face

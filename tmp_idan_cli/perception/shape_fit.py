@@ -40,60 +40,42 @@ def fit_circle(xy: np.ndarray) -> Circle:
     return Circle((float(cx + mx), float(cy + my)), float(math.sqrt(max(c + cx * cx + cy * cy, 0.0))))
 
 
-def convex_hull(xy: np.ndarray) -> np.ndarray:
-    """Andrew's monotone chain; the hull's vertices counter-clockwise (M×2)."""
+def _box_areas(xy: np.ndarray, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For each heading, the points' extents along it and across it, and the box's area."""
     import numpy as np
 
-    pts = np.unique(xy, axis=0)
-    if len(pts) <= 2:
-        return pts
-    order = np.lexsort((pts[:, 1], pts[:, 0]))
-    pts = pts[order]
-
-    def half(points: np.ndarray) -> list[np.ndarray]:
-        chain: list[np.ndarray] = []
-        for p in points:
-            while len(chain) >= 2:
-                (ax, ay), (bx, by) = chain[-2], chain[-1]
-                if (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax) > 0:
-                    break
-                chain.pop()
-            chain.append(p)
-        return chain
-
-    lower, upper = half(pts), half(pts[::-1])
-    return np.array(lower[:-1] + upper[:-1])
+    c, s = np.cos(angles), np.sin(angles)
+    along = xy[:, :1] * c + xy[:, 1:] * s  # N × angles
+    across = -xy[:, :1] * s + xy[:, 1:] * c
+    return along, across, np.ptp(along, axis=0) * np.ptp(across, axis=0)
 
 
 def min_area_rectangle(xy: np.ndarray) -> Rectangle:
-    """The smallest rectangle around the points: one of its sides lies along a hull edge."""
+    """The smallest rectangle around the points, its heading searched over a quarter turn.
+
+    Every heading in 1° steps, then 0.05° steps around the best: vectorized, it costs less than a
+    convex hull's rotating calipers in Python, and 0.05° moves a 4 cm box's corner by 0.02 mm.
+    """
     import numpy as np
 
-    hull = convex_hull(xy)
-    if len(hull) < 3:
-        raise ValueError("a rectangle needs at least 3 points not on a line")
-    edges = np.roll(hull, -1, axis=0) - hull
-    angles = np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), math.pi / 2))
-    best: tuple[float, float, np.ndarray, np.ndarray] | None = None
-    for angle in angles:
-        c, s = math.cos(angle), math.sin(angle)
-        rot = np.array([[c, s], [-s, c]])  # base frame → rectangle frame
-        local = hull @ rot.T
-        lo, hi = local.min(axis=0), local.max(axis=0)
-        area = float(np.prod(hi - lo))
-        if best is None or area < best[0]:
-            best = (area, angle, lo, hi)
-    assert best is not None
-    _, angle, lo, hi = best
-    mid = (lo + hi) / 2
+    if len(xy) < 3:
+        raise ValueError("a rectangle needs at least 3 points")
+    _, _, areas = _box_areas(xy, np.radians(np.arange(0.0, 90.0, 1.0)))
+    coarse = math.radians(float(np.argmin(areas)))
+    fine = coarse + np.radians(np.arange(-1.0, 1.0001, 0.05))
+    along, across, areas = _box_areas(xy, fine)
+    best = int(np.argmin(areas))
+    angle = float(fine[best])
+    lo_u, hi_u = float(along[:, best].min()), float(along[:, best].max())
+    lo_v, hi_v = float(across[:, best].min()), float(across[:, best].max())
+    mid_u, mid_v = (lo_u + hi_u) / 2, (lo_v + hi_v) / 2
     c, s = math.cos(angle), math.sin(angle)
-    center = (c * mid[0] - s * mid[1], s * mid[0] + c * mid[1])
-    size = (float(hi[0] - lo[0]), float(hi[1] - lo[1]))
-    yaw = float(angle)
-    if yaw > math.pi / 4:  # report the yaw nearest zero: swap the extents with a quarter turn
-        yaw -= math.pi / 2
+    center = (c * mid_u - s * mid_v, s * mid_u + c * mid_v)
+    size = (hi_u - lo_u, hi_v - lo_v)
+    yaw = math.remainder(angle, math.pi / 2)  # the heading nearest zero; a quarter turn swaps the extents
+    if abs(math.remainder(yaw - angle, math.pi)) > 1e-9:
         size = (size[1], size[0])
-    return Rectangle((float(center[0]), float(center[1])), size, yaw)
+    return Rectangle(center, size, yaw)
 
 
 def top_height(z: np.ndarray, tolerance: float) -> float:
