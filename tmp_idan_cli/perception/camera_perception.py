@@ -82,7 +82,7 @@ class CameraPerception:
         started = time.perf_counter()
         self.camera.mirror(sim, set(held))
         frame = self.camera.capture()
-        measured = measure_frame(self.camera, frame, self.shapes, self.depth_noise)
+        measured = measure_frame(self.camera, frame, self.shapes, self.depth_noise, self.scene.table.height)
         self.log.observation_s.append(time.perf_counter() - started)
         objects: dict[str, ObjectObservation] = {}
         newly_seen: list[str] = []

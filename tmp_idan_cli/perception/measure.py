@@ -21,6 +21,7 @@ if TYPE_CHECKING:
     from tmp_idan_cli.perception.head_camera import Frame, HeadCamera
 
 TABLE_MIN_PIXELS = 2000  # fewer table pixels than this (of 166,400): the camera does not see the table
+TABLE_TOP_BAND = 0.01  # m around the table's declared height: the pixels of its top, measured
 MIN_TOP_PIXELS = 12  # an object counts as seen when this much of its top face is in view
 ABOVE_TABLE = 0.005  # m: points lower than this above the table are the table
 OCCLUSION_STEP = 0.01  # m nearer to the camera: a neighbour pixel that hides part of the face
@@ -76,16 +77,20 @@ def _occluded_edges(outline: np.ndarray, own: np.ndarray, depth: np.ndarray) -> 
     return hidden
 
 
-def measure_frame(camera: HeadCamera, frame: Frame, shapes: dict[str, str], noise: float) -> FrameMeasurement:
+def measure_frame(camera: HeadCamera, frame: Frame, shapes: dict[str, str], noise: float,
+                  declared_table_z: float) -> FrameMeasurement:
     """Measure every object ``shapes`` names (id → detector class) that the frame shows."""
     import numpy as np
 
     seg = frame.segmentation
     table = seg == camera.bodies.table
-    if int(table.sum()) < TABLE_MIN_PIXELS:
-        raise NoTableInView(f"the head camera sees {int(table.sum())} pixels of the table "
+    z = camera.eye[2] + camera.rays[table][:, 2] * frame.depth[table]
+    # The table's top, near its declared height (its stand's sides are the table's body too).
+    top = z[np.abs(z - declared_table_z) < max(TABLE_TOP_BAND, 4 * noise)]
+    if len(top) < TABLE_MIN_PIXELS:
+        raise NoTableInView(f"the head camera sees {len(top)} pixels of the table's top "
                             f"(at least {TABLE_MIN_PIXELS} needed)")
-    table_z = float(np.median(camera.eye[2] + camera.rays[table][:, 2] * frame.depth[table]))
+    table_z = float(np.median(top))
     tolerance = max(BASE_TOLERANCE, 2.5 * noise)
     found: dict[str, Measurement] = {}
     # Every object's pixels in one pass (a mask per object over the whole image costs 64× more).
