@@ -127,5 +127,5 @@ def _no_table_problem(loaded: LoadedScenario, message: str) -> SemanticError:
 
     doc = load_yaml(loaded.path)
     key = ("table",) if isinstance(doc.data, dict) and "table" in doc.data else ()
-    return SemanticError([doc.problem(key, f"perception: camera: {message}; the head camera looks at "
-                                           "the default table's place (x 0.45..0.80, |y| ≤ 0.45)")])
+    return SemanticError([doc.problem(key, f"perception: camera: {message}: the table is out of the "
+                                           "head camera's view (2.5 m deep, the head pans ±80°)")])

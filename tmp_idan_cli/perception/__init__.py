@@ -1,1 +1,1 @@
-"""Scene perception: reads objects, poses and joint states from the simulator."""
+"""Scene perception: the simulator's truth, or Baxter's head RGB-D camera (objects known once seen)."""

@@ -1,9 +1,9 @@
 """Scene perception: Baxter's head RGB-D camera, rendered headless by PyBullet's tiny renderer.
 
-The camera sits at the URDF's ``head_camera_link`` (head pan 0).  The URDF tilts that link only
-10° below the horizon, which frames the wall behind the table; the camera here is tilted further
-down so that its optical axis meets the centre of the default table, as Baxter's head would nod
-to watch its workspace.  The intrinsics are fixed (640×260 pixels, 71° × 33°): the default table
+The camera sits at the URDF's ``head_camera_link``, the head panned (within ``head_pan``'s
+limits) towards the table.  The URDF tilts that link only 10° below the horizon, which frames
+the wall behind the table; the camera here is tilted further down so that its optical axis meets
+the centre of the table's top, as Baxter's head would nod to watch its workspace.  The intrinsics are fixed (640×260 pixels, 71° × 33°): the default table
 fills the image; the storage and goal pads beside the arms are mostly out of it.
 
 Rendering happens in a camera-only physics client holding the table, the stands and the objects,
@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
 from tmp_idan_cli.world.scene_builder import build_scene
-from tmp_idan_cli.world.specs import DEFAULT_TABLE, SceneSpec
+from tmp_idan_cli.world.specs import SceneSpec
 
 if TYPE_CHECKING:
     import numpy as np
@@ -36,11 +36,27 @@ if TYPE_CHECKING:
 WIDTH, HEIGHT = 640, 260
 FOCAL_PIXELS = 449.2
 VERTICAL_FOV_DEG = math.degrees(2 * math.atan(HEIGHT / 2 / FOCAL_PIXELS))
-NEAR, FAR = 0.2, 2.5  # m: the depth buffer's clipping planes
+NEAR, FAR = 0.2, 2.5  # m: the depth buffer's clipping planes, the camera's range
 CAMERA_LINK = "head_camera_link"
-# The optical axis meets the default table's top at its centre: a fixed tilt, not one per scenario.
-AIM = (DEFAULT_TABLE.center[0], DEFAULT_TABLE.center[1], DEFAULT_TABLE.height)
+PAN_LINK = "head"  # the head_pan joint's child: the camera turns about its z axis
 PARKED = (0.0, 0.0, -30.0)  # where an object that must not be rendered waits, far below the floor
+
+
+def _panned_eye(eye: np.ndarray, axis: np.ndarray, aim: tuple[float, float, float],
+                limit: float) -> tuple[np.ndarray, float]:
+    """The camera's position with the head panned towards ``aim`` (within the joint's limit)."""
+    import numpy as np
+
+    pan = max(-limit, min(limit, math.atan2(aim[1] - axis[1], aim[0] - axis[0])))
+    c, s = math.cos(pan), math.sin(pan)
+    dx, dy = eye[0] - axis[0], eye[1] - axis[1]
+    return np.array([axis[0] + c * dx - s * dy, axis[1] + s * dx + c * dy, eye[2]]), pan
+
+
+def _limited_aim(eye: np.ndarray, aim: tuple[float, float, float], pan: float) -> tuple[float, float, float]:
+    """Where the axis points: at ``aim`` if the pan reaches it, else as far down the pan's heading."""
+    distance = math.hypot(aim[0] - eye[0], aim[1] - eye[1])
+    return (eye[0] + distance * math.cos(pan), eye[1] + distance * math.sin(pan), aim[2])
 
 
 @dataclass(frozen=True)
@@ -62,7 +78,10 @@ class HeadCamera:
         self.p = p = import_pybullet()
         link = sim.ix.link_index[CAMERA_LINK]
         state = p.getLinkState(sim.robot, link, computeForwardKinematics=True, physicsClientId=sim.client)
-        self.eye = np.array(state[4], dtype=float)
+        axis = p.getLinkState(sim.robot, sim.ix.link_index[PAN_LINK], physicsClientId=sim.client)[4]
+        aim = (scene.table.center[0], scene.table.center[1], scene.table.height)
+        self.eye, self.pan = _panned_eye(np.array(state[4], dtype=float), np.array(axis, dtype=float), aim,
+                                         sim.ix.upper[sim.ix.joint_index["head_pan"]])
         with quiet():
             self.client = p.connect(p.DIRECT)
         try:
@@ -73,7 +92,9 @@ class HeadCamera:
             self.close()
             raise
         self.object_of_body = {b: oid for oid, b in self.bodies.objects.items()}
-        self.view = p.computeViewMatrix(self.eye.tolist(), list(AIM), [1, 0, 0], physicsClientId=self.client)
+        self.aim = _limited_aim(self.eye, aim, self.pan)
+        self.view = p.computeViewMatrix(self.eye.tolist(), list(self.aim),
+                                        [math.cos(self.pan), math.sin(self.pan), 0.0], physicsClientId=self.client)
         self.projection = p.computeProjectionMatrixFOV(VERTICAL_FOV_DEG, WIDTH / HEIGHT, NEAR, FAR,
                                                        physicsClientId=self.client)
         self.depth_noise = depth_noise
