@@ -25,7 +25,7 @@ TABLE_TOP_BAND = 0.01  # m around the table's declared height: the pixels of its
 MIN_TOP_PIXELS = 12  # an object counts as seen when this much of its top face is in view
 ABOVE_TABLE = 0.005  # m: points lower than this above the table are the table
 OCCLUSION_STEP = 0.01  # m nearer to the camera: a neighbour pixel that hides part of the face
-BASE_TOLERANCE = 0.003  # m: the top face's thickness without noise (one pixel row of the side wall)
+BASE_TOLERANCE = 0.001  # m: the top face's thickness without noise; 3 mm took in a row of the side wall (+0.8 mm)
 
 
 class NoTableInView(TmpIdanError):
