@@ -130,7 +130,9 @@ class CameraPerception:
 
     def _from_measurement(self, m: Measurement, table_z: float) -> ObjectObservation:
         best = self.best.get(m.object_id)
-        if best is None or m.top_pixels > best.top_pixels:
+        # A lying object shows a larger "top": its size must not replace the upright one's.
+        lying = best is not None and m.height < FALLEN_HEIGHT_RATIO * best.height
+        if best is None or (not lying and m.top_pixels > best.top_pixels):
             best = self.best[m.object_id] = m
         truth_spec = self.scene.object(m.object_id)
         if m.shape == "box":
@@ -143,7 +145,6 @@ class CameraPerception:
                               color=truth_spec.color, mass=truth_spec.mass)
         position = (m.center[0], m.center[1], table_z + best.height / 2)
         orientation = (0.0, 0.0, math.sin(m.yaw / 2), math.cos(m.yaw / 2))
-        lying = m.height < FALLEN_HEIGHT_RATIO * best.height
         location = Location.FALLEN if lying else self.truth.classify(spec, position, orientation, None)
         true_pos, _ = self.sim.object_pose(m.object_id)
         self.log.measured(spec, position, truth_spec, true_pos)
