@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from functools import lru_cache
 from pathlib import Path
 
 import pytest
@@ -11,14 +12,21 @@ from click.testing import CliRunner
 from tmp_idan_cli.cli.main import cli
 from tmp_idan_cli.planning import PlanOptions, plan_scenario
 from tmp_idan_cli.schema.scenario_loader import load_scenario
+from tmp_idan_cli.task_planner.events import drop_timings
 from tmp_idan_cli.task_planner.result import PlanStatus
+from tmp_idan_cli.trace.report import RunReport
 
 ROOT = Path(__file__).resolve().parents[2]
 HIDDEN = ROOT / "scenarios" / "hidden-behind-tall.yaml"
 
 
+@lru_cache(maxsize=None)
+def hidden_run(run: int) -> RunReport:
+    return plan_scenario(load_scenario(str(HIDDEN)), PlanOptions())
+
+
 def test_objects_behind_the_tall_row_are_discovered_as_it_is_cleared() -> None:
-    report = plan_scenario(load_scenario(str(HIDDEN)), PlanOptions())
+    report = hidden_run(0)
     assert report.result.solved, report.result.message
     seen = {e.object_id: e.graph for e in report.events if type(e).__name__ == "ObjectFirstSeen"}
     assert set(seen) == {o.id for o in load_scenario(str(HIDDEN)).scenario.objects}
@@ -32,6 +40,11 @@ def test_objects_behind_the_tall_row_are_discovered_as_it_is_cleared() -> None:
     assert quality["mode"] == "camera" and quality["seen_at_start"] == 4 and quality["target_seen_at_start"] is False
     assert quality["position_error_mm"]["median"] < 3 and quality["size_error_mm"]["median"] < 3
     assert report.final_scene is not None and report.final_scene.target_in_goal
+
+
+def test_the_same_scenario_and_seed_give_the_same_camera_trace() -> None:
+    first, second = (drop_timings(hidden_run(i).to_json()) for i in (0, 1))
+    assert first == second
 
 
 def _write(tmp_path: Path, body: str) -> Path:
