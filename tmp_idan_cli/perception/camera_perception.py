@@ -143,7 +143,7 @@ class CameraPerception:
         else:
             spec = ObjectSpec(m.object_id, "cylinder", m.center, radius=best.radius, height=best.height,
                               color=truth_spec.color, mass=truth_spec.mass)
-        position = (m.center[0], m.center[1], table_z + best.height / 2)
+        position = (m.center[0], m.center[1], table_z + (m.height if lying else best.height) / 2)
         orientation = (0.0, 0.0, math.sin(m.yaw / 2), math.cos(m.yaw / 2))
         location = Location.FALLEN if lying else self.truth.classify(spec, position, orientation, None)
         true_pos, _ = self.sim.object_pose(m.object_id)
