@@ -4,11 +4,11 @@ The camera sits at the URDF's ``head_camera_link``, the head panned (within ``he
 limits) towards the table.  The URDF tilts that link only 10° below the horizon, which frames
 the wall behind the table; the camera here is tilted further down so that its optical axis meets
 the centre of the table's top, as Baxter's head would nod to watch its workspace.  The intrinsics are fixed (640×260 pixels, 71° × 33°): the default table
-fills the image; the storage and goal pads beside the arms are mostly out of it.
+fills the image; the storage and goal pads beside the arms are out of it.
 
 Rendering happens in a camera-only physics client holding the table, the stands and the objects,
-whose poses are copied from the simulation before every picture (no ground plane: it lies outside
-the table's frame but cost two thirds of the render time).  The robot is not rendered:
+whose poses are copied from the simulation before every picture (no ground, pads or table stand:
+they cost two thirds of the render time and are never measured).  The robot is not rendered:
 its meshes would cost about 0.2 s a picture, and the arms rest beside the table between actions
 (on a real robot they would occlude part of it; here they never do).  Objects held in a gripper
 are not rendered either.  ``segmentation`` is PyBullet's mask of body ids: it stands in for a
@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
-from tmp_idan_cli.world.scene_builder import build_scene
+from tmp_idan_cli.world.scene_builder import TABLE_RGBA, build_scene
 from tmp_idan_cli.world.specs import SceneSpec
 
 if TYPE_CHECKING:
@@ -39,7 +39,20 @@ VERTICAL_FOV_DEG = math.degrees(2 * math.atan(HEIGHT / 2 / FOCAL_PIXELS))
 NEAR, FAR = 0.2, 2.5  # m: the depth buffer's clipping planes, the camera's range
 CAMERA_LINK = "head_camera_link"
 PAN_LINK = "head"  # the head_pan joint's child: the camera turns about its z axis
+TABLE_SLAB = 0.02  # m: the table's top, all of the table the camera client holds
 PARKED = (0.0, 0.0, -30.0)  # where an object that must not be rendered waits, far below the floor
+
+
+def _keep_what_the_camera_measures(p: Any, client: int, bodies: Any, scene: SceneSpec) -> None:
+    """The ground, the pads and the table's stand cost half the render time and are never measured:
+    the table becomes its top, a 2 cm slab; other fixtures (occluders) stay."""
+    for body in (bodies.ground, bodies.storage, bodies.goal, bodies.table):
+        p.removeBody(body, physicsClientId=client)
+    table = scene.table
+    half = [table.size[0] / 2, table.size[1] / 2, TABLE_SLAB / 2]
+    visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=TABLE_RGBA, physicsClientId=client)
+    bodies.table = p.createMultiBody(0, -1, visual, [table.center[0], table.center[1], table.height - TABLE_SLAB / 2],
+                                     physicsClientId=client)
 
 
 def _panned_eye(eye: np.ndarray, axis: np.ndarray, aim: tuple[float, float, float],
@@ -86,8 +99,7 @@ class HeadCamera:
             self.client = p.connect(p.DIRECT)
         try:
             self.bodies = build_scene(p, self.client, scene, dynamic_objects=False, visuals=True)
-            # The ground plane is out of the table's frame but costs 2/3 of the render time.
-            p.removeBody(self.bodies.ground, physicsClientId=self.client)
+            _keep_what_the_camera_measures(p, self.client, self.bodies, scene)
         except BaseException:
             self.close()
             raise
