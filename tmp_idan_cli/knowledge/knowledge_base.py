@@ -17,9 +17,10 @@ ReachTest = Callable[[ObjectObservation, Arm], bool]
 
 BASE_ORIGIN = (0.0, 0.0)
 # The planning world's collision bodies of measured objects are this much wider on every side than
-# the camera's estimate: the median error measured on clutter-64 (0.9 mm, no depth noise).  3 mm,
-# above the largest error, left the fingers no room in the 1 cm gaps of the dense tables.
-SAFETY_MARGIN = 0.001
+# the camera's estimate (clutter-64 without noise: centres 0.6 mm off at the median, footprints
+# biased by under 0.1 mm).  The grasps of the dense tables have less than a millimetre to spare:
+# with 1 mm clutter-15 needed 7 re-arrangements instead of truth's 1, with 0.5 mm the same 1.
+SAFETY_MARGIN = 0.0005
 HAND_REACH = 0.03  # m: a gripper frame this close to an object's outline (or top) is around it
 
 
