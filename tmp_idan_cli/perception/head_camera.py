@@ -3,16 +3,17 @@
 The camera sits at the URDF's ``head_camera_link``, the head panned (within ``head_pan``'s
 limits) towards the table.  The URDF tilts that link only 10° below the horizon, which frames
 the wall behind the table; the camera here is tilted further down so that its optical axis meets
-the centre of the table's top, as Baxter's head would nod to watch its workspace.  The intrinsics are fixed (640×260 pixels, 71° × 33°): the default table
-fills the image; the storage and goal pads beside the arms are out of it.
+the centre of the table's top, as Baxter's head would nod to watch its workspace.  The
+intrinsics are fixed (640×260 pixels, 71° × 33°): the default table fills the image; the storage
+and goal pads beside the arms are out of it.
 
-Rendering happens in a camera-only physics client holding the table, the stands and the objects,
-whose poses are copied from the simulation before every picture (no ground, pads or table stand:
-they cost two thirds of the render time and are never measured).  The robot is not rendered:
-its meshes would cost about 0.2 s a picture, and the arms rest beside the table between actions
-(on a real robot they would occlude part of it; here they never do).  Objects held in a gripper
-are not rendered either.  ``segmentation`` is PyBullet's mask of body ids: it stands in for a
-learned object detector (instance and class); everything metric comes from the depth image.
+Rendering happens in a camera-only physics client holding the table's top and the objects, whose
+poses are copied from the simulation before every picture (no ground, pads or table stand: they
+cost two thirds of the render time and are never measured).  The robot is not rendered: its
+meshes would cost about 0.2 s a picture, and the arms rest beside the table between actions (on a
+real robot they would occlude part of it; here they never do).  Objects held in a gripper are not
+rendered either.  ``segmentation`` is PyBullet's mask of body ids: it stands in for a learned
+object detector (instance and class); everything metric comes from the depth image.
 """
 
 from __future__ import annotations
@@ -44,8 +45,8 @@ PARKED = (0.0, 0.0, -30.0)  # where an object that must not be rendered waits, f
 
 
 def _keep_what_the_camera_measures(p: Any, client: int, bodies: Any, scene: SceneSpec) -> None:
-    """The ground, the pads and the table's stand cost half the render time and are never measured:
-    the table becomes its top, a 2 cm slab; other fixtures (occluders) stay."""
+    """The ground, the pads and the table's stand are never measured and cost most of the render
+    time: the table becomes its top, a 2 cm slab; any other fixture (an occluder) stays."""
     for body in (bodies.ground, bodies.storage, bodies.goal, bodies.table):
         p.removeBody(body, physicsClientId=client)
     table = scene.table
