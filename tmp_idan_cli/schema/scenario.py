@@ -184,6 +184,12 @@ class Perception(_Frozen):
         None, description="seed of the depth noise; default: the scenario's seed")
 
 
+def _mode_or_settings(schema: dict[str, Any]) -> None:
+    """The JSON Schema accepts the shorthand too (``perception: camera``), as the loader does."""
+    ref = schema.pop("$ref", None) or schema.pop("allOf", [{}])[0].get("$ref")
+    schema["anyOf"] = [{"$ref": ref}, {"type": "string", "enum": [m.value for m in PerceptionMode]}]
+
+
 class _ScenarioBase(_Frozen):
     domain: str  # relative to the scenario file
     seed: Annotated[int, Field(strict=True)] = 0
@@ -193,7 +199,8 @@ class _ScenarioBase(_Frozen):
     limits: Limits = Limits()
     selection: Selection = Selection.PAPER
     description: str | None = None
-    perception: Perception = Field(Perception(), description="truth | camera, or {mode, depth_noise, seed}")
+    perception: Perception = Field(Perception(), description="truth | camera, or {mode, depth_noise, seed}",
+                                   json_schema_extra=_mode_or_settings)
 
     @field_validator("perception", mode="before")
     @classmethod
