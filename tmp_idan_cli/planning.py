@@ -95,6 +95,7 @@ def plan_scenario(
                             perception=perception_settings(scenario), on_first_seen=seen)
     except NoTableInView as exc:
         raise _no_table_problem(loaded, str(exc)) from None
+    seen.perception = tmpi.perception
     with tmpi:
         result = run_plan(
             loaded.domain.domain,

@@ -78,8 +78,8 @@ def test_bad_perception_settings_are_reported_with_their_position(tmp_path: Path
 
 
 def test_a_target_the_camera_never_sees_ends_with_its_own_status(tmp_path: Path) -> None:
-    # A short target behind two tall boxes, each enough to hide it, and a depth limit of one graph:
-    # one box goes to storage, the other still hides the target when the run must stop.
+    # A short target behind two tall boxes 5 mm apart, each enough to hide it: neither has room for
+    # a gripper beside the other, so nothing can be cleared and the target is never seen.
     path = _write(tmp_path, "perception: camera\nlimits: {depth: 1}\nobjects:\n"
                   "  - {id: a, shape: cylinder, radius: 0.018, height: 0.04, position: [0.69, 0.0]}\n"
                   "  - {id: wall1, shape: box, size: [0.035, 0.10, 0.20], position: [0.60, 0.0]}\n"
@@ -88,5 +88,6 @@ def test_a_target_the_camera_never_sees_ends_with_its_own_status(tmp_path: Path)
     assert result.exit_code == 1, result.output
     report = json.loads(result.output[result.output.index("{"):])
     assert report["status"] == PlanStatus.TARGET_NOT_SEEN.value
+    assert report["events"][-1]["result"]["status"] == PlanStatus.TARGET_NOT_SEEN.value  # the last event agrees
     assert "never saw the target 'a'" in report["message"]
     assert report["perception"]["target_seen_at_start"] is False

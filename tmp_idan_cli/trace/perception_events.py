@@ -35,10 +35,13 @@ class FirstSeenEvents:
     def __init__(self, observer: ev.Observer):
         self.observer = observer
         self.graph: int | None = None
+        self.perception: Any = None  # set once built: the last event then carries the run's final status
 
     def track(self, event: Any) -> None:
         if isinstance(event, ev.GraphGrown):
             self.graph = event.graph
+        elif isinstance(event, ev.PlanFinished) and self.perception is not None:
+            event = ev.PlanFinished(event.graph, target_not_seen(event.result, self.perception))
         self.observer(event)
 
     def __call__(self, object_id: str, observation: Any) -> None:
