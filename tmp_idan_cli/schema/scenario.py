@@ -226,6 +226,32 @@ class Clutter(_Frozen):
         return self.gap if self.gap is not None else DEFAULT_LATTICE_GAP
 
 
+class PerceptionMode(str, Enum):
+    """``truth``: the simulator's state; ``camera``: what Baxter's head camera measures."""
+
+    TRUTH = "truth"
+    CAMERA = "camera"
+
+
+class Perception(_Frozen):
+    """How the planner learns the scene; ``perception: camera`` is short for ``{mode: camera}``."""
+
+    mode: PerceptionMode = Field(
+        PerceptionMode.TRUTH,
+        description="truth (default): every object known exactly from the start, as in the paper's "
+        "experiments; camera: objects enter the knowledge base once the head camera sees them, measured")
+    depth_noise: Annotated[float, Field(strict=True, ge=0, le=0.05, allow_inf_nan=False)] = Field(
+        0.0, description="standard deviation (m) of seeded Gaussian noise added to the camera's depth")
+    seed: Annotated[int, Field(strict=True)] | None = Field(
+        None, description="seed of the depth noise; default: the scenario's seed")
+
+
+def _mode_or_settings(schema: dict[str, Any]) -> None:
+    """The JSON Schema accepts the shorthand too (``perception: camera``), as the loader does."""
+    ref = schema.pop("$ref", None) or schema.pop("allOf", [{}])[0].get("$ref")
+    schema["anyOf"] = [{"$ref": ref}, {"type": "string", "enum": [m.value for m in PerceptionMode]}]
+
+
 class _ScenarioBase(_Frozen):
     domain: str  # relative to the scenario file
     seed: Annotated[int, Field(strict=True)] = 0
@@ -239,6 +265,13 @@ class _ScenarioBase(_Frozen):
         description="grasp kinds the hands may use: top and/or side; [side] is the paper's setting "
         "(the authors' system grasps with one horizontal side approach per arm)")
     description: str | None = None
+    perception: Perception = Field(Perception(), description="truth | camera, or {mode, depth_noise, seed}",
+                                   json_schema_extra=_mode_or_settings)
+
+    @field_validator("perception", mode="before")
+    @classmethod
+    def _perception_shorthand(cls, value: Any) -> Any:
+        return {"mode": value} if isinstance(value, str) else value
 
 
 class ScenarioFile(_ScenarioBase):
