@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Protocol, Sequence
 
 from tmp_idan_cli.schema.scenario import Scenario
 from tmp_idan_cli.schema.scenario_loader import LoadedScenario
@@ -26,6 +26,14 @@ class PlanOptions:
     selection: str | None = None
     planner: str | None = None
     gui: bool = False
+
+
+class RunWatcher(Protocol):
+    """Sees the simulation and every event of a run (snapshots, video): ``visual/``."""
+
+    def start(self, sim: object) -> None: ...
+    def __call__(self, event: ev.PlanEvent) -> None: ...
+    def finish(self, solved: bool | None = None) -> object: ...
 
 
 def effective_scenario(loaded: LoadedScenario, options: PlanOptions) -> Scenario:
@@ -60,6 +68,7 @@ def plan_scenario(
     options: PlanOptions = PlanOptions(),
     observer: ev.Observer | None = None,
     cancel: Callable[[], bool] | None = None,
+    watchers: Sequence[RunWatcher] = (),
 ) -> RunReport:
     """Retrieve the scenario's target: grow the AND/OR graph network online against the simulator."""
     from tmp_idan_cli.motion.planners import DEFAULT_PLANNER
@@ -74,10 +83,14 @@ def plan_scenario(
 
     def observe(event: ev.PlanEvent) -> None:
         log(event)
+        for watcher in watchers:
+            watcher(event)
         if observer is not None:
             observer(event)
 
     with TmpInterface(scenario, planner=planner, gui=options.gui, cancel=cancel) as tmpi:
+        for watcher in watchers:
+            watcher.start(tmpi.sim)
         result = run_plan(
             loaded.domain.domain,
             tmpi.knowledge,
@@ -88,6 +101,8 @@ def plan_scenario(
             cancel=cancel,
         )
         scene = final_scene(tmpi.perception, scenario.target)
+        for watcher in watchers:
+            watcher.finish(result.solved)
     return RunReport(
         scenario=loaded.path,
         seed=scenario.seed,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import contextlib
 import math
 import os
-from typing import Sequence
+from typing import Callable, Sequence
 
 from tmp_idan_cli.errors import TmpIdanError
 from tmp_idan_cli.schema.domain import Arm
@@ -61,6 +61,8 @@ class Simulation(ClientQueries):
             p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.client)
         self.attached: dict[Arm, tuple[str, int]] = {}
         self.sim_time = 0.0
+        self._step_hook: tuple[int, Callable[[], None]] | None = None
+        self._steps_to_hook = 0
         self._targets: dict[int, float] = {}
         self._joints: list[int] = []
         self._forces: list[float] | None = None  # fixed once every joint has a target
@@ -94,10 +96,24 @@ class Simulation(ClientQueries):
                                          targetPositions=[self._targets[j] for j in self._joints], forces=self._forces,
                                          positionGains=[POSITION_GAIN] * len(self._joints), physicsClientId=self.client)
 
+    def on_steps(self, every: int, callback: Callable[[], None] | None) -> None:
+        """Call ``callback`` after every ``every`` physics steps (video frames); None removes it."""
+        self._step_hook = (every, callback) if callback is not None else None
+        self._steps_to_hook = every
+
     def step(self, n: int = 1) -> None:
         self._command()
-        for _ in range(n):
-            self.p.stepSimulation(physicsClientId=self.client)
+        if self._step_hook is None:  # the usual case stays a bare loop
+            for _ in range(n):
+                self.p.stepSimulation(physicsClientId=self.client)
+        else:
+            every, callback = self._step_hook
+            for _ in range(n):
+                self.p.stepSimulation(physicsClientId=self.client)
+                self._steps_to_hook -= 1
+                if self._steps_to_hook <= 0:
+                    self._steps_to_hook = every
+                    callback()
         self.sim_time += n * TIME_STEP
 
     def execute_path(self, arm: Arm, path: Sequence[Sequence[float]], speed: float = JOINT_SPEED) -> float:

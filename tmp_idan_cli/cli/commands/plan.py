@@ -12,6 +12,14 @@ from tmp_idan_cli.cli.output import console, echo_json, progress_console
 from tmp_idan_cli.motion.planners import DEFAULT_PLANNER, PLANNERS
 
 
+_visual_options = [  # see a run: tmp_idan_cli/visual/
+    click.option("--snapshots", metavar="DIR", help="Write a PNG of the scene as each graph starts (G0.png ...) "
+                 "and at the end (final.png) into DIR."),
+    click.option("--record", metavar="FILE", help="Record the physics execution as a video (.mp4 or .gif)."),
+    click.option("--report", metavar="FILE", help="Write a self-contained HTML report of the run (.html)."),
+]
+
+
 def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
     options = [
         click.argument("scenario_file", metavar="SCENARIO", type=click.Path(dir_okay=False)),
@@ -34,6 +42,7 @@ def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
         ),
         click.option("--gui", is_flag=True, help="Open the PyBullet window to watch (default: headless)."),
         click.option("--json", "as_json", is_flag=True, help="Print the report as JSON (events included)."),
+        *_visual_options,
         debug_option,
     ]
     for option in reversed(options):
@@ -51,7 +60,7 @@ class _Cancel:
         return self.flag.is_set()
 
 
-def _execute(scenario_file: str, options: Any, observer: Any, cancel: _Cancel) -> Any:
+def _execute(scenario_file: str, options: Any, observer: Any, cancel: _Cancel, outputs: Any) -> Any:
     from tmp_idan_cli.planning import plan_scenario
     from tmp_idan_cli.schema.scenario_loader import load_scenario
     from tmp_idan_cli.trace.progress import LiveProgress
@@ -78,7 +87,7 @@ def _execute(scenario_file: str, options: Any, observer: Any, cancel: _Cancel) -
     if in_main_thread:
         signal.signal(signal.SIGINT, on_sigint)
     try:
-        return plan_scenario(loaded, options, observer=observer, cancel=cancel)
+        return plan_scenario(loaded, options, observer=observer, cancel=cancel, watchers=outputs.make_watchers())
     finally:
         if in_main_thread:
             signal.signal(signal.SIGINT, previous)
@@ -104,20 +113,25 @@ def _run(options: dict[str, Any], *, traced: bool) -> None:
     from tmp_idan_cli.planning import PlanOptions
     from tmp_idan_cli.trace.progress import LiveProgress
     from tmp_idan_cli.trace.render import TraceRenderer
+    from tmp_idan_cli.visual.outputs import RunOutputs
 
     scenario_file, as_json = options.pop("scenario_file"), options.pop("as_json")
+    outputs = RunOutputs.check(options.pop("snapshots"), options.pop("record"), options.pop("report"))
     plan_options = PlanOptions(**options)
     if not PLANNERS[plan_options.planner].reproducible:
         click.echo(f"tmp-idan: warning: {plan_options.planner} depends on thread timing; the same seed "
                    "may not give the same plan (RRTConnect does)", err=True)
     cancel = _Cancel()
-    if traced:
-        observer = None if as_json else TraceRenderer(console())
-        report = _execute(scenario_file, plan_options, observer, cancel)
-        _finish(report, as_json, render=not as_json)
-        return
-    with LiveProgress(progress_console(), scenario_file, plan_options.depth_limit) as progress:
-        report = _execute(scenario_file, plan_options, progress, cancel)
+    try:
+        if traced:
+            observer = None if as_json else TraceRenderer(console())
+            report = _execute(scenario_file, plan_options, observer, cancel, outputs)
+        else:
+            with LiveProgress(progress_console(), scenario_file, plan_options.depth_limit) as progress:
+                report = _execute(scenario_file, plan_options, progress, cancel, outputs)
+        outputs.write_report(report.to_json())
+    finally:
+        outputs.close()
     _finish(report, as_json, render=True)
 
 
