@@ -39,10 +39,10 @@ class Shot:
     marks: dict[str, tuple[int, int, int]] = field(default_factory=dict)  # object id -> ring colour
 
 
-def take(sim: Any, views: Views, caption: str = "") -> Shot:
-    """Render the simulation's scene in every view and project every object's centre."""
+def take(sim: Any, views: Views, caption: str = "", only: tuple[str, ...] | None = None) -> Shot:
+    """Render the simulation's scene in every view and project the objects' centres (``only`` those)."""
     cameras = [views.perspective] + ([views.top] if views.top is not None else [])
-    positions = {oid: sim.object_pose(oid)[0] for oid in sim.bodies.objects}
+    positions = {oid: sim.object_pose(oid)[0] for oid in (only if only is not None else sim.bodies.objects)}
     images, pixels = [], []
     for camera in cameras:
         images.append(render(sim.p, sim.client, camera))

@@ -123,9 +123,10 @@ def draw_network(run: dict[str, Any], title: str = "") -> Drawing:
     header = 44
     height = header + sum(row_h) + gap * len(rows) + 10
     verdict = "solved" if run.get("solved") else f"not solved ({run.get('status')})"
-    d = Drawing(max(width, 360), height, title or "graph network")
-    d.labels.append(Label("title", 20, 26, f"{title or 'run'}: network depth d = {run.get('depth')}, {verdict}, "
-                          f"{run.get('objects_rearranged', 0)} objects re-arranged", px=14, anchor="start"))
+    heading = (f"{title or 'run'}: network depth d = {run.get('depth')}, {verdict}, "
+               f"{run.get('objects_rearranged', 0)} objects re-arranged")
+    d = Drawing(max(width, text_width(heading, 14) + 40), height, title or "graph network")
+    d.labels.append(Label("title", 20, 26, heading, px=14, anchor="start"))
     y = header
     for r, row in enumerate(rows):
         for c, (_, h, place) in enumerate(row):

@@ -17,9 +17,9 @@ from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.visual.frames import TARGET_MARK, Views, compose, take
 
 VIDEO_SUFFIXES = (".mp4", ".gif")
-FRAME_EVERY_STEPS = 24  # 240 Hz physics / 24 = a frame every 0.1 s of simulated time
-PLAYBACK_FPS = 15  # played at 1.5x the simulated speed
-MP4_SIZE = (480, 360)
+FRAME_EVERY_STEPS = 48  # 240 Hz physics / 48 = a frame every 0.2 s of simulated time
+PLAYBACK_FPS = 10  # played at 2x the simulated speed
+MP4_SIZE = (320, 240)  # render time grows with pixels: 34 ms a frame here, 116 ms at 480x360
 GIF_SIZE = (320, 240)
 
 
@@ -65,8 +65,9 @@ class VideoRecorder:
             self.caption = "target retrieved" if event.result.solved else f"stopped: {event.result.status.value}"
 
     def _frame(self) -> None:
-        shot = take(self.sim, self.views, f"t={self.sim.sim_time:5.1f}s  {self.caption}")  # type: ignore[arg-type]
-        shot.marks = {self.sim.scene.target: TARGET_MARK}
+        target = self.sim.scene.target
+        shot = take(self.sim, self.views, f"t={self.sim.sim_time:5.1f}s  {self.caption}", only=(target,))  # type: ignore[arg-type]
+        shot.marks = {target: TARGET_MARK}
         image = compose(shot, labels=False)
         image = image.crop((0, 0, image.width - image.width % 2, image.height - image.height % 2))
         self.frames += 1

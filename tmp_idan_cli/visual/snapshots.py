@@ -81,7 +81,8 @@ class SnapshotWriter:
         moved = self.moved.by_graph.get(graph)
         if moved is not None and moved != self.target:
             shot.marks[moved] = NEXT_MARK
-        shot.caption += f"  -> {outcome}" + (f", moves {moved}" if moved else "")
+        action = "" if moved is None else ", takes the target" if moved == self.target else f", moves {moved}"
+        shot.caption += f"  -> {outcome}{action}"
         path = self.directory / f"G{graph}.png"
         compose(shot).save(path)
         self.written.append(path)
