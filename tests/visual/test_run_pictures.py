@@ -54,15 +54,18 @@ def sim():
 
 
 def test_the_frame_hook_fires_every_n_steps_and_can_be_removed(sim) -> None:
-    calls = []
-    sim.on_steps(10, lambda: calls.append(sim.p.getPhysicsEngineParameters(physicsClientId=sim.client)))
+    calls: list[str] = []
+    every_10, every_4 = (lambda: calls.append("10")), (lambda: calls.append("4"))
+    sim.add_step_hook(10, every_10)
     sim.step(35)
-    assert len(calls) == 3
-    sim.step(5)  # 40 steps: the fourth call
-    assert len(calls) == 4
-    sim.on_steps(10, None)
+    assert calls == ["10"] * 3
+    sim.add_step_hook(4, every_4)
+    sim.step(5)  # 40 steps: the fourth call of the first, the first of the second
+    assert calls.count("10") == 4 and calls.count("4") == 1
+    sim.remove_step_hook(every_10)
+    sim.remove_step_hook(every_4)
     sim.step(30)
-    assert len(calls) == 4
+    assert len(calls) == 5
 
 
 def _move_arm(sim) -> None:
@@ -96,5 +99,4 @@ def test_an_aborted_recording_leaves_no_file(sim, tmp_path: Path) -> None:
     recorder.start(sim)
     sim.step(100)
     recorder.abort()
-    sim.on_steps(1, None)
-    assert list(tmp_path.iterdir()) == []
+    assert list(tmp_path.iterdir()) == [] and sim._step_hooks == []

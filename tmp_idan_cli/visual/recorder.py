@@ -1,6 +1,6 @@
 """Visual output: ``--record FILE``, the run's physics execution as an MP4 or GIF video.
 
-Frames are taken inside the simulation's stepping (``Simulation.on_steps``) at a fixed rate of
+Frames are taken inside the simulation's stepping (``Simulation.add_step_hook``) at a fixed rate of
 simulated time, so the video is the same for the same seed however loaded the machine is, and
 planning pauses (no physics) take no frames.  Each frame carries a caption of the current task:
 graph, hyper-arc, skill, object and arm.  Encoding: imageio with the ffmpeg binary shipped in the
@@ -51,7 +51,7 @@ class VideoRecorder:
                                               pixelformat="yuv420p", quality=6, macro_block_size=1,
                                               ffmpeg_log_level="error")
         self._frame()
-        sim.on_steps(FRAME_EVERY_STEPS, self._frame)
+        sim.add_step_hook(FRAME_EVERY_STEPS, self._frame)
 
     def __call__(self, event: ev.PlanEvent) -> None:
         if isinstance(event, ev.TaskSent):
@@ -82,7 +82,7 @@ class VideoRecorder:
         """Take the last frame, unhook from the simulation and write the file."""
         if self.sim is None:
             return []
-        self.sim.on_steps(FRAME_EVERY_STEPS, None)
+        self.sim.remove_step_hook(self._frame)
         self._frame()
         if self.gif:
             first, *rest = self._gif_frames
@@ -97,6 +97,8 @@ class VideoRecorder:
 
     def abort(self) -> None:
         """Release the encoder and remove the partial file (no-op after ``finish``)."""
+        if self.sim is not None:
+            self.sim.remove_step_hook(self._frame)
         if self._writer is not None:
             self._writer.close()
             self._writer = None

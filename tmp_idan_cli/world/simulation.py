@@ -46,10 +46,12 @@ class Simulation(ClientQueries):
                                  "(headless), or under xvfb-run to record a virtual screen")
         self.p = p = import_pybullet()
         self.scene = scene
+        # The physics always runs in a DIRECT client: in a GUI client every call waits on the
+        # window's render loop (a run took 118 s against 13 s).  --gui shows a mirror of it.
         with quiet():
-            self.client = p.connect(p.GUI if gui else p.DIRECT)
-            flags = 0 if gui else p.URDF_IGNORE_VISUAL_SHAPES
-            self.robot = p.loadURDF(str(bm.urdf_path()), useFixedBase=True, flags=flags, physicsClientId=self.client)
+            self.client = p.connect(p.DIRECT)
+            self.robot = p.loadURDF(str(bm.urdf_path()), useFixedBase=True, flags=p.URDF_IGNORE_VISUAL_SHAPES,
+                                    physicsClientId=self.client)
         p.setGravity(0, 0, -9.81, physicsClientId=self.client)
         p.setTimeStep(TIME_STEP, physicsClientId=self.client)
         self.ix = bm.read_indices(p, self.client, self.robot)
@@ -61,8 +63,7 @@ class Simulation(ClientQueries):
             p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.client)
         self.attached: dict[Arm, tuple[str, int]] = {}
         self.sim_time = 0.0
-        self._step_hook: tuple[int, Callable[[], None]] | None = None
-        self._steps_to_hook = 0
+        self._step_hooks: list[list] = []  # [every, steps left, callback]: video frames, the GUI mirror
         self._targets: dict[int, float] = {}
         self._joints: list[int] = []
         self._forces: list[float] | None = None  # fixed once every joint has a target
@@ -74,9 +75,16 @@ class Simulation(ClientQueries):
                 p.resetJointState(self.robot, j, v, physicsClientId=self.client)
                 self._targets[j] = v
         self._targets[self.ix.joint_index["head_pan"]] = 0.0
+        self.window = None
+        if gui:
+            from tmp_idan_cli.visual.gui import GuiMirror
+
+            self.window = GuiMirror(self)
         self.step(60)  # let the objects settle on the table
 
     def close(self) -> None:
+        if self.window is not None:
+            self.window.close()
         with contextlib.suppress(Exception):
             self.p.disconnect(physicsClientId=self.client)
 
@@ -96,24 +104,26 @@ class Simulation(ClientQueries):
                                          targetPositions=[self._targets[j] for j in self._joints], forces=self._forces,
                                          positionGains=[POSITION_GAIN] * len(self._joints), physicsClientId=self.client)
 
-    def on_steps(self, every: int, callback: Callable[[], None] | None) -> None:
-        """Call ``callback`` after every ``every`` physics steps (video frames); None removes it."""
-        self._step_hook = (every, callback) if callback is not None else None
-        self._steps_to_hook = every
+    def add_step_hook(self, every: int, callback: Callable[[], None]) -> None:
+        """Call ``callback`` after every ``every`` physics steps (video frames, the GUI mirror)."""
+        self._step_hooks.append([every, every, callback])
+
+    def remove_step_hook(self, callback: Callable[[], None]) -> None:
+        self._step_hooks = [h for h in self._step_hooks if h[2] != callback]
 
     def step(self, n: int = 1) -> None:
         self._command()
-        if self._step_hook is None:  # the usual case stays a bare loop
+        if not self._step_hooks:  # the usual case stays a bare loop
             for _ in range(n):
                 self.p.stepSimulation(physicsClientId=self.client)
         else:
-            every, callback = self._step_hook
             for _ in range(n):
                 self.p.stepSimulation(physicsClientId=self.client)
-                self._steps_to_hook -= 1
-                if self._steps_to_hook <= 0:
-                    self._steps_to_hook = every
-                    callback()
+                for hook in self._step_hooks:
+                    hook[1] -= 1
+                    if hook[1] <= 0:
+                        hook[1] = hook[0]
+                        hook[2]()
         self.sim_time += n * TIME_STEP
 
     def execute_path(self, arm: Arm, path: Sequence[Sequence[float]], speed: float = JOINT_SPEED) -> float:
