@@ -115,3 +115,79 @@ def render_targets(console: Any, rows: Iterable[dict[str, Any]], sweep_wall_s: f
         verdict = (verdicts[t.met] if t.met is not None else "") or ("[yellow]not measured[/]" if t.measured == "—" else "[yellow]see note[/]")
         table.add_row(t.name, t.goal, t.measured, verdict, t.note)
     console.print(table)
+
+
+# ----- the same tables as files: Markdown for reading, CSV for tools ------------------------------
+TableData = tuple[list[str], list[list[str]]]
+
+
+def _plain(value: float | None, digits: int = 3) -> str:
+    return "" if value is None else f"{value:.{digits}f}"
+
+
+def table_ii_data(rows: Iterable[dict[str, Any]]) -> TableData:
+    header = ["objects", "runs", "solved", "d", "d (paper)", "TP (s)", "TP (s, paper)", "MP (s)", "MP (s, paper)",
+              "MP attempts", "MP attempts (paper)", "re-arranged", "re-arranged (paper)", "TP/graph (ms)",
+              "MP/attempt (ms)", "peak RSS (MB)", "wall (s)"]
+    body = []
+    for c in s.table_ii(rows):
+        p = TABLE_II.get(c.objects)
+        body.append([str(c.objects), str(c.runs), str(c.solved), _plain(c.d, 2), _plain(p.d if p else None, 2),
+                     _plain(c.tp_s, 4), _plain(p.tp_s if p else None, 3), _plain(c.mp_s), _plain(p.mp_s if p else None),
+                     _plain(c.mp_attempts, 1), _plain(p.mp_attempts if p else None, 2), _plain(c.rearranged, 2),
+                     _plain(p.rearranged if p else None, 2), _plain(c.tp_graph_median_ms, 3),
+                     _plain(c.mp_attempt_median_ms, 2), _plain(c.peak_rss_mb, 0), _plain(c.wall_s, 1)])
+    return header, body
+
+
+def table_i_data(rows: Iterable[dict[str, Any]]) -> TableData:
+    header = ["module", "average", "std. dev.", "average (paper)", "std. dev. (paper)", "graphs", "what we measure"]
+    body = []
+    for label, avg, sd, n, caption in s.table_i(rows):
+        pa, ps = TABLE_I[label]
+        body.append([label, _plain(avg, 4), _plain(sd, 4), _plain(pa, 4), _plain(ps, 4), str(n), caption])
+    return header, body
+
+
+def pddl_data(rows: Iterable[dict[str, Any]]) -> TableData:
+    header = ["objects", "runs", "ours TP (s)", "ours TP/graph (ms)", "FD steps", "FD search (s)", "FD translate (s)",
+              "FD total (s)", "FD search/step (ms)", "FD total/step (ms)", "FD solved", "FD removed",
+              "FD total / ours TP", "FD search / ours TP"]
+    body = [[str(c.objects), str(c.runs), _plain(c.ours_tp_s, 4), _plain(c.ours_graph_ms), _plain(c.fd_steps, 1),
+             _plain(c.fd_search_s, 4), _plain(c.fd_translate_s), _plain(c.fd_total_s), _plain(c.fd_step_search_ms),
+             _plain(c.fd_step_total_ms, 1), str(c.fd_solved), _plain(c.fd_removed, 1), _plain(c.ratio, 0),
+             _plain(c.search_ratio, 2)] for c in s.pddl_comparison(rows)]
+    return header, body
+
+
+def to_markdown(title: str, data: TableData) -> str:
+    header, body = data
+    lines = [f"# {title}", "", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(cell or "—" for cell in row) + " |" for row in body]
+    return "\n".join(lines) + "\n"
+
+
+def write_tables(rows: list[dict[str, Any]], out: Any) -> list[Any]:
+    """Tables II (per selection), I and the Fast Downward comparison as ``.md`` and ``.csv`` in ``out``."""
+    import csv
+    from pathlib import Path
+
+    out = Path(out)
+    tables: list[tuple[str, str, TableData]] = []
+    for selection in sorted({r["selection"] for r in rows}):
+        chosen = [r for r in rows if r["selection"] == selection]
+        tables.append((f"table_ii_{selection}", f"Table II — selection '{selection}' (the paper's values beside)",
+                       table_ii_data(chosen)))
+    tables.append(("table_i", "Table I — per augmented graph", table_i_data([r for r in rows if r["selection"] == "paper"] or rows)))
+    if any("pddl_total_s" in r for r in rows):
+        tables.append(("pddl_comparison", "Fast Downward replanning after every action, same scenarios", pddl_data(rows)))
+    written = []
+    for stem, title, data in tables:
+        md, csv_path = out / f"{stem}.md", out / f"{stem}.csv"
+        md.write_text(to_markdown(title, data), encoding="utf-8")
+        with open(csv_path, "w", newline="", encoding="utf-8") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(data[0])
+            writer.writerows(data[1])
+        written += [md, csv_path]
+    return written

@@ -92,7 +92,7 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
 
     from tmp_idan_cli.bench.plots import write_plots
     from tmp_idan_cli.bench.sweep import SweepOptions, run_sweep, selected_rows
-    from tmp_idan_cli.bench.tables import render_all
+    from tmp_idan_cli.bench.tables import render_all, write_tables
     from tmp_idan_cli.cli.output import progress_console
 
     if scheduler is not None and executor != "dask":
@@ -111,6 +111,6 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
     if not out.is_terminal:  # piped or captured: room for the tables' columns, no wrapped digits
         out.width = max(out.width, 160)
     render_all(out, rows, result.wall_s if result.skipped == 0 else None)
-    plots = write_plots(rows, out_dir, selection[0])
+    plots = write_plots(rows, out_dir, selection[0]) + write_tables(rows, out_dir)
     out.print(f"{result.ran} runs in {result.wall_s:.1f} s ({result.skipped} resumed); rows in {out_dir}/runs.csv "
-              f"and runs.json; plots: {', '.join(p.name for p in plots) or 'none'}")
+              f"and runs.json; plots and tables: {', '.join(p.name for p in plots) or 'none'}")
