@@ -110,6 +110,14 @@ def test_network_drawing_shows_each_graph_chosen_and_excluded_arcs_and_outcome(b
     for e in ends:
         assert any(t.startswith(f"ended: {e['terminal']}") for t in texts if t)
     assert "target_retrieved" in texts and texts.count("object_stored") == 3
+    # each hyper-arc carried out leads to the node the domain says it achieves, in each graph
+    parents = {a: h.parent for a, h in load_domain(str(DOMAIN)).domain.hyper_arcs.items()}
+    graph_of = None
+    for e in events:
+        if e["type"] == "StateChosen":
+            graph_of = e
+        elif e["type"] == "Acknowledged" and e["ack"]["status"] == "success" and graph_of is not None:
+            assert f"node:G{e['graph']}:{parents[graph_of['candidate']['hyper_arc']]}" in by_id
     for suffix, head in ((".dot", "digraph network"), (".mmd", "flowchart LR")):
         text_out = tmp_path / f"n{suffix}"
         assert graph("--network", str(blocked_run.json_file), "-o", str(text_out)).exit_code == 0
@@ -141,3 +149,15 @@ def test_graph_output_with_an_unknown_suffix_or_folder_exits_2(tmp_path: Path) -
     missing = tmp_path / "no" / "g.svg"
     result = graph(str(DOMAIN), "-o", str(missing))
     assert result.exit_code == 2 and f"{missing}:1:1: --output: cannot write: folder" in result.stderr
+
+
+def test_a_run_whose_scenario_cannot_be_found_needs_its_domain(blocked_run, tmp_path: Path) -> None:
+    import json
+
+    moved = tmp_path / "run.json"
+    moved.write_text(json.dumps({**blocked_run.run, "scenario": "gone/blocked-target.yaml"}))
+    result = graph("--network", str(moved), "-o", str(tmp_path / "n.svg"))
+    assert result.exit_code == 2 and f"{moved}:1:1: scenario: cannot find the scenario" in result.stderr
+    assert "--domain FILE" in result.stderr
+    result = graph("--network", str(moved), "--domain", str(DOMAIN), "-o", str(tmp_path / "n.svg"))
+    assert result.exit_code == 0 and "INIT#3" in (tmp_path / "n.svg").read_text()

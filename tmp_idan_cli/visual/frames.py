@@ -80,9 +80,10 @@ def compose(shot: Shot, labels: bool = True) -> Any:
             cx, cy = pixels[oid][0] + x, pixels[oid][1] + bar
             width_px = max(2, radius // 4)
             draw.ellipse((cx - radius, cy - radius, cx + radius, cy + radius), outline=colour, width=width_px)
-            if labels:
-                draw.text((cx + radius + 2, cy - radius - 2), oid, fill=colour, font=label_font,
-                          stroke_width=2, stroke_fill=(0, 0, 0))
+            if labels:  # the target's name to the left, the others' to the right: neighbours do not collide
+                left = colour == TARGET_MARK
+                draw.text((cx - radius - 3 if left else cx + radius + 3, cy), oid, fill=colour, font=label_font,
+                          anchor="rm" if left else "lm", stroke_width=2, stroke_fill=(0, 0, 0))
         x += image.shape[1]
     if shot.caption:
         draw.text((6, bar // 2), shot.caption, fill=CAPTION_FG, font=font(int(bar * 0.6)), anchor="lm")

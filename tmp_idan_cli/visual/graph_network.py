@@ -3,7 +3,7 @@
 ``read_network`` replays the report's events into one ``GraphRecord`` per augmented graph G_i: why
 it was grown, the hyper-arcs carried out in order (with the node each achieved), the candidates
 excluded on the way and why (``no_ik``, ``no_motion_plan``, with the TMP interface's message), and
-how it ended.  ``draw_network`` lays the graphs out as panels, G0 first, four to a row.
+how it ended.  ``draw_network`` lays the graphs out as panels, G0 first, three to a row.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from tmp_idan_cli.errors import InputError, Problem
 from tmp_idan_cli.visual.drawing import Box, Drawing, Label, Line, text_width
 from tmp_idan_cli.visual.graph_domain import STYLE
 
-PANELS_PER_ROW = 4
+PANELS_PER_ROW = 3
 STEP_H = 78
 REQUIRED_KEYS = ("status", "depth", "events")
 
@@ -66,7 +66,33 @@ def read_run(path: Path) -> dict[str, Any]:
     return run
 
 
-def read_network(run: dict[str, Any]) -> list[GraphRecord]:
+def hyper_arc_parents(run: dict[str, Any], run_file: Path | None = None, domain_file: str | None = None) -> dict[str, str]:
+    """Each hyper-arc's parent node, from ``domain_file`` or the domain of the scenario the run names.
+
+    The events name the hyper-arcs carried out, not the nodes they achieved (``GraphEnded.achieved``
+    is a set), so the drawing needs the domain.  A relative scenario path is tried from the working
+    directory, then from the report's folder.
+    """
+    from tmp_idan_cli.cli.commands.graph_input import load_graph_file
+
+    if domain_file is not None:
+        domain = load_graph_file(domain_file, "auto", goal_required=False).domain
+        return {arc_id: arc.parent for arc_id, arc in domain.hyper_arcs.items()}
+    from tmp_idan_cli.schema.scenario_loader import load_scenario
+
+    scenario = Path(str(run.get("scenario", "")))
+    candidates = [scenario] + ([run_file.parent / scenario] if run_file is not None and not scenario.is_absolute() else [])
+    for path in candidates:
+        if path.is_file():
+            domain = load_scenario(str(path)).domain.domain
+            return {arc_id: arc.parent for arc_id, arc in domain.hyper_arcs.items()}
+    where = str(run_file) if run_file is not None else "<run>"
+    raise InputError([Problem(where, 1, 1, "scenario", f"cannot find the scenario {str(scenario)!r} this run names "
+                              "(its domain gives the nodes each hyper-arc achieved): pass --domain FILE")])
+
+
+def read_network(run: dict[str, Any], parents: dict[str, str]) -> list[GraphRecord]:
+    """The graphs of a run; ``parents`` maps each hyper-arc to the node it achieves."""
     graphs: dict[int, GraphRecord] = {}
     current: Step | None = None
     g: GraphRecord | None = None
@@ -99,9 +125,9 @@ def read_network(run: dict[str, Any]) -> list[GraphRecord]:
             current = None
         elif kind == "GraphEnded":
             settle()
-            achieved = [n for n in e.get("achieved", []) if n != g.label]
-            for step, node in zip((s for s in g.steps if s.status == "success"), achieved):
-                step.node = node
+            for step in g.steps:
+                if step.status == "success":
+                    step.node = parents.get(step.hyper_arc, "?")
             g.status, g.terminal, g.next_reason = e["status"], e.get("terminal"), e.get("reason")
     settle()
     return [graphs[i] for i in sorted(graphs)]
@@ -112,8 +138,8 @@ def step_text(step: Step) -> str:
     return f"{step.hyper_arc}{obj}"
 
 
-def draw_network(run: dict[str, Any], title: str = "") -> Drawing:
-    graphs = read_network(run)
+def draw_network(run: dict[str, Any], parents: dict[str, str], title: str = "") -> Drawing:
+    graphs = read_network(run, parents)
     layouts = [_panel(g) for g in graphs]
     col_w = max((w for w, _, _ in layouts), default=200)
     rows = [layouts[i:i + PANELS_PER_ROW] for i in range(0, len(layouts), PANELS_PER_ROW)]
@@ -189,10 +215,10 @@ def _panel(g: GraphRecord) -> Any:
     return w, h, place
 
 
-def network_dot(run: dict[str, Any]) -> str:
+def network_dot(run: dict[str, Any], parents: dict[str, str]) -> str:
     out = ['digraph network {', '  rankdir=TB; compound=true;', '  node [fontname="Helvetica", shape=box, style="rounded,filled", fillcolor="#ffffff"];']
     previous = None
-    for g in read_network(run):
+    for g in read_network(run, parents):
         out.append(f'  subgraph "cluster_G{g.index}" {{ label="G{g.index} ({g.reason or "initial configuration"})";')
         first = f"G{g.index}:{g.label}"
         out.append(f'    "{first}" [label="{g.label}", fillcolor="{STYLE["virtual"][0]}", style="rounded,filled,dashed"];')
@@ -215,10 +241,10 @@ def network_dot(run: dict[str, Any]) -> str:
     return "\n".join(out) + "\n"
 
 
-def network_mermaid(run: dict[str, Any]) -> str:
+def network_mermaid(run: dict[str, Any], parents: dict[str, str]) -> str:
     out = ["flowchart LR"]
     previous = None
-    for g in read_network(run):
+    for g in read_network(run, parents):
         out.append(f'  subgraph G{g.index}["G{g.index}: {(g.reason or "initial configuration").replace("_", " ")}"]')
         out.append("    direction TB")
         first = f"g{g.index}n0"

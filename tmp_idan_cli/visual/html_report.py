@@ -129,12 +129,12 @@ def _final_scene(run: dict[str, Any], final_png: Path | None) -> str:
 
 def render_html(run: dict[str, Any], snapshots: Sequence[Path], video: Path | None) -> str:
     from tmp_idan_cli.visual.drawing import to_svg
-    from tmp_idan_cli.visual.graph_network import draw_network
+    from tmp_idan_cli.visual.graph_network import draw_network, hyper_arc_parents
 
     name = Path(str(run.get("scenario", "run"))).stem
     solved = bool(run.get("solved"))
     verdict = "solved" if solved else f"not solved ({run.get('status')})"
-    svg = to_svg(draw_network(run, name))
+    svg = to_svg(draw_network(run, hyper_arc_parents(run), name))
     network = ("<section id='network'><h2>Graph network</h2><div class='network'><img alt='graph network' "
                f"src='data:image/svg+xml;base64,{base64.b64encode(svg.encode()).decode()}'></div></section>")
     graphs = [p for p in snapshots if p.name != "final.png"]

@@ -17,10 +17,13 @@ GRAPH_OUTPUTS = {".dot": "dot", ".gv": "dot", ".mmd": "mermaid", ".svg": "svg", 
 @click.argument("graph_file", metavar="FILE", required=False, type=click.Path(dir_okay=False))
 @click.option("--network", "network_file", metavar="RUN.json", type=click.Path(dir_okay=False),
               help="Draw the network of augmented graphs a run grew, from 'tmp-idan plan --json' output.")
+@click.option("--domain", "domain_file", metavar="FILE", type=click.Path(dir_okay=False),
+              help="With --network: the run's domain, if the scenario it names cannot be found.")
 @click.option("-o", "--output", metavar="OUT", help="Write .dot, .mmd (Mermaid), .svg or .png; default: DOT on stdout.")
 @format_option
 @debug_option
-def graph(graph_file: str | None, network_file: str | None, output: str | None, file_format: str) -> None:
+def graph(graph_file: str | None, network_file: str | None, domain_file: str | None, output: str | None,
+          file_format: str) -> None:
     """Draw an AND/OR graph (a domain or an ANDOR file), or a run's graph network.
 
     A domain's drawing shows its nodes, each hyper-arc as an AND arc joining its children with its
@@ -49,9 +52,10 @@ def graph(graph_file: str | None, network_file: str | None, output: str | None, 
         from tmp_idan_cli.visual import graph_network as net
 
         run = net.read_run(Path(network_file))
+        parents = net.hyper_arc_parents(run, Path(network_file), domain_file)
         title = Path(str(run.get("scenario", network_file))).stem
         text = {"dot": net.network_dot, "mermaid": net.network_mermaid}.get(kind)
-        result = text(run) if text else net.draw_network(run, title)
+        result = text(run, parents) if text else net.draw_network(run, parents, title)
     else:
         from tmp_idan_cli.visual import graph_domain as dom
 
