@@ -50,3 +50,24 @@ def test_the_report_loads_in_headless_chromium_with_every_part(report_run) -> No
     assert shot.shape[0] > 500 and shot.shape[1] > 800
     assert shot.std() > 20  # not a blank page: text, tables and pictures
     assert len(np.unique(shot.reshape(-1, 3) // 16, axis=0)) > 50
+
+
+def test_a_report_alone_makes_its_own_pictures_and_leaves_no_scratch(tmp_path, monkeypatch) -> None:
+    import tempfile
+
+    from click.testing import CliRunner
+
+    from tmp_idan_cli.cli.main import cli
+
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))
+    report = tmp_path / "alone.html"
+    scenario = str(Path(__file__).resolve().parents[2] / "scenarios" / "target-free.yaml")
+    result = CliRunner().invoke(cli, ["plan", scenario, "--report", str(report)], catch_exceptions=False)
+    assert result.exit_code == 0, result.output
+    html = report.read_text(encoding="utf-8")
+    assert "alt='G0' src='data:image/png;base64," in html and "<video id='video'" in html
+    assert "src='data:video/mp4;base64," in html
+    assert list(scratch.iterdir()) == []  # the pictures made for the report are gone
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["alone.html", "tmp"]
