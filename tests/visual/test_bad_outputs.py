@@ -55,3 +55,15 @@ def test_every_bad_path_is_reported_at_once(tmp_path: Path) -> None:
     result = plan("--record", str(tmp_path / "a.avi"), "--report", str(tmp_path / "r.txt"))
     assert result.exit_code == 2
     assert "--record: unknown suffix" in result.stderr and "--report: unknown suffix" in result.stderr
+
+
+def test_trace_takes_the_same_options_and_checks_them_first(tmp_path: Path) -> None:
+    result = CliRunner().invoke(cli, ["trace", SCENARIO, "--snapshots", str(tmp_path / "x" / "y" / "S")],
+                                catch_exceptions=False)
+    assert result.exit_code == 2 and "--snapshots: cannot create: folder" in result.stderr
+
+
+def test_graph_needs_exactly_one_input(tmp_path: Path) -> None:
+    for args in ([], [str(ROOT / "domains" / "baxter-clutter.yaml"), "--network", str(tmp_path / "run.json")]):
+        result = CliRunner().invoke(cli, ["graph", *args])
+        assert result.exit_code == 2 and "give either a graph FILE or --network RUN.json" in result.output
