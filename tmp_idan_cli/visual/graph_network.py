@@ -204,7 +204,9 @@ def _panel(g: GraphRecord) -> Any:
         for n, (after, step) in enumerate(g.excluded):
             ey = y + offsets[n]
             ex = x + 15 + main_w + 20
-            d.lines.append(Line(f"excluded:G{g.index}:{n}", [(cx + 20, y + 52 + after * STEP_H), (ex, ey)],
+            # from the right edge of the node where the candidate was tried, above the step labels
+            start = (cx + (text_width(nodes[after]) + 24) / 2, y + 52 + after * STEP_H)
+            d.lines.append(Line(f"excluded:G{g.index}:{n}", [start, (ex - 6, start[1]), (ex, ey)],
                                 dashed=True, stroke="#b02a2a", width=1))
             d.labels.append(Label(f"excluded:G{g.index}:{n}:{step.hyper_arc}", ex + 4, ey + 4, excl[n],
                                   fill="#b02a2a", px=11, anchor="start"))
