@@ -44,6 +44,8 @@ def test_a_small_sweep_writes_rows_tables_and_plots(tmp_path: Path) -> None:
     for name in ("fig3a_tp_vs_depth.png", "fig3b_motion_vs_depth.png", "fig3c_execution_vs_depth.png",
                  "tp_linear_fit.png"):
         assert (out / name).read_bytes()[:8] == PNG
+    for stem in ("table_ii_paper", "table_i", "pddl_comparison"):  # the tables as files too
+        assert (out / f"{stem}.md").read_text().startswith("# ") and (out / f"{stem}.csv").stat().st_size > 0
 
     again = runner.invoke(cli, ["bench", "--objects", "4,8", "--runs", "1", "--out", str(out)],
                           catch_exceptions=False)
