@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Protocol, Sequence
 
 from tmp_idan_cli.errors import SemanticError
 from tmp_idan_cli.perception.protocol import PerceptionSettings
@@ -29,6 +29,14 @@ class PlanOptions:
     planner: str | None = None
     gui: bool = False
     perception: str | None = None  # truth | camera: the scenario's perception mode, overridden
+
+
+class RunWatcher(Protocol):
+    """Sees the simulation and every event of a run (snapshots, video): ``visual/``."""
+
+    def start(self, sim: object) -> None: ...
+    def __call__(self, event: ev.PlanEvent) -> None: ...
+    def finish(self, solved: bool | None = None) -> object: ...
 
 
 def effective_scenario(loaded: LoadedScenario, options: PlanOptions) -> Scenario:
@@ -70,6 +78,7 @@ def plan_scenario(
     options: PlanOptions = PlanOptions(),
     observer: ev.Observer | None = None,
     cancel: Callable[[], bool] | None = None,
+    watchers: Sequence[RunWatcher] = (),
 ) -> RunReport:
     """Retrieve the scenario's target: grow the AND/OR graph network online against the simulator."""
     from tmp_idan_cli.motion.planners import DEFAULT_PLANNER
@@ -86,6 +95,8 @@ def plan_scenario(
 
     def observe(event: ev.PlanEvent) -> None:
         log(event)
+        for watcher in watchers:
+            watcher(event)
         if observer is not None:
             observer(event)
 
@@ -97,6 +108,8 @@ def plan_scenario(
         raise _no_table_problem(loaded, str(exc)) from None
     seen.perception = tmpi.perception
     with tmpi:
+        for watcher in watchers:
+            watcher.start(tmpi.sim)
         result = run_plan(
             loaded.domain.domain,
             tmpi.knowledge,
@@ -109,6 +122,8 @@ def plan_scenario(
         result = target_not_seen(result, tmpi.perception)
         scene = final_scene(tmpi.truth, scenario.target)
         perception = tmpi.perception.quality()
+        for watcher in watchers:
+            watcher.finish(result.solved)
     return RunReport(
         scenario=loaded.path,
         seed=scenario.seed,
