@@ -10,9 +10,18 @@
 #    stored: objects picked by the left arm are handed over to the right arm, which places them in
 #    the storage area beside it.  The failure terminal `object_stored` ends this graph, and the
 #    next one grows on the new configuration (the network deepens).
-# Costs: picking the target is always the cheapest hyper-arc (constant 0 against 10), so it is
-# tried first; when its motion planning fails the candidate is excluded and the cheapest other
-# object follows (Algorithm 1, "Go to NextOptimalState").
+#  * an obstructing object no hand can pick may be pushed instead (the paper's "removed or
+#    pushed"): the closed gripper slides it a few centimetres away from the target's approach;
+#    the failure terminal `object_pushed` ends the graph like a stored object does;
+#  * an object that finds no room in storage goes to free table away from the target (a buffer,
+#    `object_buffered`), still in the right hand: a place finding storage full keeps it held;
+#  * a graph that starts with an object still in a hand (a skill failed part-way and could not
+#    put it back) resumes from there: the `resume_*` entry hyper-arcs bind what the hand holds.
+# Costs: resuming costs nothing and picking the target is the next cheapest hyper-arc (constant 0
+# against 10), so they are tried first; when the target's motion planning fails the candidate is
+# excluded and the cheapest other object follows (Algorithm 1, "Go to NextOptimalState").  A push
+# costs more than a pick of the same object (constant 12 against 10), so an object is pushed
+# only when no hand can pick it, or when what can be picked lies much farther from the target.
 
 name: baxter-clutter
 description: Retrieve a target from clutter with Baxter's two arms (TMP-IDAN, Fig. 4 right).
@@ -26,8 +35,36 @@ nodes:
   object_held_right:  {description: the right gripper holds an obstructing object}
   target_retrieved:   {terminal: success, description: the target is in the goal area}
   object_stored:      {terminal: failure, description: one obstructing object is in storage}
+  object_buffered:    {terminal: failure, description: one obstructing object is on free table away from the target}
+  object_pushed:      {terminal: failure, description: one obstructing object was pushed aside}
 
 hyper_arcs:
+  # --- a hand still full from a failed skill: carry on from what it holds --------------------
+  resume_target_left:
+    children: [init]
+    parent: target_held_left
+    object: target
+    when: [held_left]
+    cost: 0
+  resume_target_right:
+    children: [init]
+    parent: target_held_right
+    object: target
+    when: [held_right]
+    cost: 0
+  resume_object_left:
+    children: [init]
+    parent: object_held_left
+    object: other
+    when: [held_left]
+    cost: 0
+  resume_object_right:
+    children: [init]
+    parent: object_held_right
+    object: other
+    when: [held_right]
+    cost: 0
+
   # --- the target: either arm, the cheaper one first ---------------------------------------
   pick_target_left:
     children: [init]
@@ -98,3 +135,32 @@ hyper_arcs:
     cost: 1
     actions:
       - {skill: place, arm: right, to: storage}
+  buffer:                                  # storage full: free table away from the target
+    children: [object_held_right]
+    parent: object_buffered
+    object: held
+    cost: 3
+    actions:
+      - {skill: place, arm: right, to: table}
+
+  # --- an object no hand can pick: push it aside with the closed gripper --------------------
+  push_other_left:
+    children: [init]
+    parent: object_pushed
+    object: other
+    when: [reachable]
+    cost:
+      constant: 12
+      terms: {target_distance: 4.0, base_distance: 0.5, left_gripper_distance: 0.5, size: 1.0}
+    actions:
+      - {skill: push, arm: left}
+  push_other_right:
+    children: [init]
+    parent: object_pushed
+    object: other
+    when: [reachable]
+    cost:
+      constant: 12
+      terms: {target_distance: 4.0, base_distance: 0.5, right_gripper_distance: 0.5, size: 1.0}
+    actions:
+      - {skill: push, arm: right}

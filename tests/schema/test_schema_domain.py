@@ -8,7 +8,8 @@ import pytest
 from schema_paths import ROOT
 
 from tmp_idan_cli.errors import SchemaError, SemanticError
-from tmp_idan_cli.schema.domain import KNOWN_SKILLS, Cost, CostTerm, Domain, HyperArc, Node, ObjectSelector
+from tmp_idan_cli.schema.domain import Cost, CostTerm, Domain, HyperArc, Node, ObjectSelector
+from tmp_idan_cli.schema.skill_catalogue import KNOWN_SKILLS, SKILL_CATALOGUE, After, Needs
 from tmp_idan_cli.schema.domain_checks import derivable, may_bind
 from tmp_idan_cli.schema.domain_loader import load_domain, parse_domain
 
@@ -33,9 +34,14 @@ def test_shipped_domains_are_two() -> None:
 def test_baxter_clutter_shape() -> None:
     domain = load_domain(str(ROOT / "domains" / "baxter-clutter.yaml")).domain
     entry = [h for h, arc in domain.hyper_arcs.items() if domain.virtual in arc.children]
-    assert entry == ["pick_target_left", "pick_target_right", "pick_other_left", "pick_other_right"]
+    assert entry == ["resume_target_left", "resume_target_right", "resume_object_left", "resume_object_right",
+                     "pick_target_left", "pick_target_right", "pick_other_left", "pick_other_right",
+                     "push_other_left", "push_other_right"]
     assert domain.nodes["target_retrieved"].terminal.value == "success"
-    assert domain.nodes["object_stored"].terminal.value == "failure"
+    for failure in ("object_stored", "object_buffered", "object_pushed"):
+        assert domain.nodes[failure].terminal.value == "failure"
+    push, pick = domain.hyper_arcs["push_other_left"].cost, domain.hyper_arcs["pick_other_left"].cost
+    assert isinstance(push, Cost) and isinstance(pick, Cost) and push.constant > pick.constant
     pick_other = domain.hyper_arcs["pick_other_left"].cost
     assert isinstance(pick_other, Cost) and CostTerm.TARGET_DISTANCE in pick_other.terms
     hand_over = domain.hyper_arcs["hand_over"].actions[0]
@@ -51,7 +57,7 @@ def test_pick_place_is_figure_2() -> None:
 
 
 def test_model_refinements() -> None:
-    assert KNOWN_SKILLS == ("pick", "handover", "place")
+    assert KNOWN_SKILLS == ("pick", "handover", "place", "push")
     # a number or a Cost mapping, one branch reported; bools are not numbers
     assert HyperArc(children=["a"], parent="b", cost=2).cost == 2.0
     assert isinstance(HyperArc(children=["a"], parent="b", cost={"constant": 1}).cost, Cost)
@@ -105,8 +111,14 @@ def test_problems_come_in_file_order() -> None:
         (5, "hyper_arcs.z.parent"), (6, "hyper_arcs.a.children[1]")]
 
 
-def test_known_skills_match_the_tmp_interface_registry() -> None:
-    # the schema keeps a plain tuple so validation never imports the TMP interface; keep them equal
+def test_the_tmp_interface_implements_every_catalogued_skill() -> None:
+    # the catalogue is plain data so validation never imports the TMP interface; one implementation each
     from tmp_idan_cli.tmp_interface.skills import SKILLS
 
-    assert KNOWN_SKILLS == tuple(SKILLS)
+    assert tuple(SKILLS) == KNOWN_SKILLS
+
+
+def test_the_catalogue_says_who_holds_the_object() -> None:
+    assert SKILL_CATALOGUE["push"].needs is Needs.EMPTY and SKILL_CATALOGUE["push"].after is After.NOBODY
+    assert SKILL_CATALOGUE["handover"].after is After.RECEIVING_ARM
+    assert SKILL_CATALOGUE["place"].to_hint() == "'to: storage', 'to: goal' or 'to: table'"

@@ -5,8 +5,17 @@ from __future__ import annotations
 import time
 from typing import Iterable, Sequence
 
-from tmp_idan_cli.schema.domain import Arm, CostTerm, Place
+from tmp_idan_cli.bench.engine import clutter_domain
+from tmp_idan_cli.schema.domain import Arm, CostTerm, Domain, Place
 from tmp_idan_cli.task_planner.protocol import AckStatus, Acknowledgement, MotionAttempt, Task
+
+def pick_only_domain() -> Domain:
+    """The clutter domain without its push alternatives: scripts about the loop's mechanics stay short."""
+    d = clutter_domain()
+    arcs = {k: v for k, v in d.hyper_arcs.items() if not k.startswith("push_")}
+    nodes = {k: v for k, v in d.nodes.items() if k != "object_pushed"}
+    return d.model_copy(update={"hyper_arcs": arcs, "nodes": nodes})
+
 
 OK = AckStatus.SUCCESS
 NO_IK = AckStatus.NO_IK

@@ -15,7 +15,7 @@ def test_engine_benchmark_reports_every_figure() -> None:
     assert result.domain.endswith("baxter-clutter.yaml") and result.repeats == 30
     assert [g.scene for g in result.grow] == ["per-object", "column"]
     for timing in result.grow:
-        assert timing.candidates == 2 + 2 * 63  # both target picks, both arms for 63 others
+        assert timing.candidates == 2 + 4 * 63  # both target picks; both arms pick or push 63 others
         assert 0 < timing.median_ms <= timing.p95_ms
     small, large = result.memory
     # One byte per node of online state, on top of a small constant per graph.

@@ -14,6 +14,7 @@ from tmp_idan_cli.bench.engine import clutter_domain
 from tmp_idan_cli.schema.domain import Arm, CostTerm, Domain
 from tmp_idan_cli.schema.domain_loader import load_domain
 from tmp_idan_cli.task_planner.costs import arc_cost
+from tmp_idan_cli.task_planner.optimal import next_optimal_state
 from tmp_idan_cli.task_planner.feasible import Candidate, next_feasible_states
 
 TD, LG, RG, SIZE, BASE = (CostTerm.TARGET_DISTANCE, CostTerm.LEFT_GRIPPER_DISTANCE,
@@ -48,8 +49,10 @@ def test_first_candidates_in_declaration_then_object_order(graph: AndOrGraph) ->
         ("pick_target_left", "red"), ("pick_target_right", "red"),
         ("pick_other_left", "b1"), ("pick_other_left", "b2"),
         ("pick_other_right", "b1"), ("pick_other_right", "b2"),
+        ("push_other_left", "b1"), ("push_other_left", "b2"),
+        ("push_other_right", "b1"), ("push_other_right", "b2"),
     ]
-    assert len(feasible) == 6
+    assert len(feasible) == 10  # with empty hands the resume_* entry hyper-arcs offer nothing
 
 
 def test_costs_are_the_constant_plus_weighted_terms(graph: AndOrGraph) -> None:
@@ -83,7 +86,37 @@ def test_a_bound_object_allows_only_its_held_arcs(graph: AndOrGraph) -> None:
     candidates = next_feasible_states(g, TableScene("red", TERMS)).candidates()
     assert candidates == (Candidate("hand_over", "b2", 2.0),)
     g.achieve(graph.arc_index["hand_over"], None)
-    assert _pairs(next_feasible_states(g, TableScene("red", TERMS))) == [("store", "b2")]
+    assert _pairs(next_feasible_states(g, TableScene("red", TERMS))) == [("store", "b2"), ("buffer", "b2")]
+
+
+class _HandsScene(TableScene):
+    """A scene whose hands hold objects (the optional ``held_by`` query of the knowledge base)."""
+
+    def __init__(self, held: dict[Arm, str]):
+        super().__init__("red", TERMS)
+        self.held = held
+        for o in held.values():
+            self.on_table.remove(o)
+
+    def held_by(self, arm: Arm) -> str | None:
+        return self.held.get(arm)
+
+
+def test_a_full_hand_is_resumed_before_anything_else(graph: AndOrGraph) -> None:
+    feasible = next_feasible_states(AugmentedGraph(graph, 0), _HandsScene({Arm.LEFT: "b2"}))
+    pairs = _pairs(feasible)
+    assert pairs[0] == ("resume_object_left", "b2")
+    assert ("resume_object_right", "b2") not in pairs and ("pick_other_left", "b2") not in pairs
+    assert next_optimal_state(feasible, set()) == Candidate("resume_object_left", "b2", 0.0)
+
+
+def test_a_held_target_resumes_toward_the_goal(graph: AndOrGraph) -> None:
+    g = AugmentedGraph(graph, 0)
+    scene = _HandsScene({Arm.RIGHT: "red"})
+    chosen = next_optimal_state(next_feasible_states(g, scene), set())
+    assert chosen == Candidate("resume_target_right", "red", 0.0)
+    g.achieve(graph.arc_index["resume_target_right"], "red")
+    assert _pairs(next_feasible_states(g, scene)) == [("hand_target_over", "red")]
 
 
 def test_the_target_off_the_table_gives_no_target_candidates(graph: AndOrGraph) -> None:

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import json
 
-from planner_doubles import NO_PLAN, OK, ScriptedExecutor, TableScene
+from planner_doubles import NO_PLAN, OK, ScriptedExecutor, TableScene, pick_only_domain
 from test_planner_loop import GROWTH_SCRIPT, _terms
-from tmp_idan_cli.bench.engine import clutter_domain
 from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.task_planner.loop import run_plan
 
@@ -14,7 +13,7 @@ from tmp_idan_cli.task_planner.loop import run_plan
 def _trace() -> list[ev.PlanEvent]:
     scene = TableScene("red", _terms("b1", "b2", "b3"))
     events: list[ev.PlanEvent] = []
-    run_plan(clutter_domain(), scene, ScriptedExecutor(scene, GROWTH_SCRIPT), depth_limit=10, observer=events.append)
+    run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, GROWTH_SCRIPT), depth_limit=10, observer=events.append)
     return events
 
 
@@ -77,7 +76,7 @@ def test_a_graph_left_for_want_of_candidates_says_so() -> None:
              ("pick", "b1", "left", NO_PLAN), ("pick", "b1", "right", NO_PLAN)]
     scene = TableScene("red", _terms("b1"))
     events: list[ev.PlanEvent] = []
-    run_plan(clutter_domain(), scene, ScriptedExecutor(scene, [*fails, *fails[:2], ("pick", "b1", "left", OK),
+    run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, [*fails, *fails[:2], ("pick", "b1", "left", OK),
                                                                ("handover", "b1", "left", OK),
                                                                ("place", "b1", "right", OK)]),
              depth_limit=2, observer=events.append)

@@ -7,14 +7,17 @@ from pathlib import Path
 
 import pytest
 
-from planner_doubles import EXEC_FAILED, NO_IK, NO_PLAN, OK, BlockingScene, ScriptedExecutor, Step, TableScene
+from planner_doubles import (
+    EXEC_FAILED, NO_IK, NO_PLAN, OK, BlockingScene, ScriptedExecutor, Step, TableScene, pick_only_domain,
+)
 from tmp_idan_cli.andor.augmented import GraphStatus
 from tmp_idan_cli.andor.network import Transition, TransitionReason
 from tmp_idan_cli.bench.engine import clutter_domain
-from tmp_idan_cli.schema.domain import Arm, CostTerm
+from tmp_idan_cli.schema.domain import Arm, CostTerm, Place
 from tmp_idan_cli.schema.domain_loader import load_domain
 from tmp_idan_cli.task_planner.events import StateChosen
 from tmp_idan_cli.task_planner.loop import run_plan
+from tmp_idan_cli.task_planner.protocol import AckStatus
 from tmp_idan_cli.task_planner.result import MovedObject, PlanStatus
 
 TD, LG, RG = CostTerm.TARGET_DISTANCE, CostTerm.LEFT_GRIPPER_DISTANCE, CostTerm.RIGHT_GRIPPER_DISTANCE
@@ -54,7 +57,7 @@ GROWTH_SCRIPT: list[Step] = [
 def _growth_run(**kwargs: object):  # type: ignore[no-untyped-def]
     scene = TableScene("red", _terms("b1", "b2", "b3"))
     executor = ScriptedExecutor(scene, GROWTH_SCRIPT)
-    result = run_plan(clutter_domain(), scene, executor, depth_limit=10, **kwargs)  # type: ignore[arg-type]
+    result = run_plan(pick_only_domain(), scene, executor, depth_limit=10, **kwargs)  # type: ignore[arg-type]
     assert executor.script == []  # every scripted task was sent, in order
     return result
 
@@ -76,9 +79,9 @@ def test_the_network_grows_through_every_kind_of_transition() -> None:
     assert (counts.graphs, counts.tasks_sent, counts.states_chosen) == (4, 13, 13)
     assert counts.motion_attempts == 11  # NO_IK answers carry no motion attempt
     assert counts.motion_solved == 8 and counts.executions == 8  # the failed execution was planned
-    # G0: 2 target + 3×2 other picks, then hand_over, store; G1: 2 + 2×2; G2: 6, then store;
-    # G3: 2 + 1×2, then place_target_left
-    assert counts.candidates_evaluated == 10 + 6 + 7 + 5
+    # G0: 2 target + 3×2 other picks, then hand_over, then store or buffer; G1: 2 + 2×2;
+    # G2: 6, then store or buffer; G3: 2 + 1×2, then place_target_left
+    assert counts.candidates_evaluated == 11 + 6 + 8 + 5
     assert counts.execution_s == pytest.approx(2.0)
 
 
@@ -91,7 +94,7 @@ def test_the_blockers_strategy_moves_the_reported_object_first() -> None:
                                     ("blockers", [*_store_left("b3"), *target_ok], "b3")):
         scene = BlockingScene("red", _terms("b1", "b2", "b3"), blockers=["b3"])
         executor = ScriptedExecutor(scene, script)
-        result = run_plan(clutter_domain(), scene, executor, strategy=strategy)
+        result = run_plan(pick_only_domain(), scene, executor, strategy=strategy)
         assert result.solved and [m.object_id for m in result.rearranged] == [moved]
         assert executor.script == []
 
@@ -100,7 +103,7 @@ def test_two_idle_graphs_in_a_row_stop_with_no_feasible_state() -> None:
     every_pick_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
                         ("pick", "b1", "left", NO_IK), ("pick", "b1", "right", NO_PLAN)]
     scene = TableScene("red", _terms("b1"))
-    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, every_pick_fails * 2))
+    result = run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, every_pick_fails * 2), idle_retries=1)
     assert result.status is PlanStatus.NO_FEASIBLE_STATE
     assert result.depth == 2 and result.network.transitions == [Transition(0, 1, R.NO_CANDIDATES)]
     assert result.moved == () and "INIT#1" in result.message
@@ -116,7 +119,7 @@ def test_a_graph_that_made_progress_earns_another_try_without_its_dead_end() -> 
               *other_picks_fail, *other_picks_fail]
     scene = TableScene("red", _terms("b1"))
     executor = ScriptedExecutor(scene, script)
-    result = run_plan(clutter_domain(), scene, executor)
+    result = run_plan(pick_only_domain(), scene, executor, idle_retries=1)
     assert result.status is PlanStatus.NO_FEASIBLE_STATE and result.depth == 3
     assert [t.reason for t in result.network.transitions] == [R.NO_CANDIDATES, R.NO_CANDIDATES]
     assert result.network.graphs[0].progress and not result.network.graphs[1].progress
@@ -130,7 +133,7 @@ def test_a_dead_end_is_forgotten_once_a_graph_reaches_a_terminal() -> None:
               *target_fails, *_store_right("b1"),  # G1: b1-left excluded, b1 stored by the right arm
               ("pick", "red", "left", OK), ("place", "red", "left", OK)]  # G2: a new configuration
     scene = TableScene("red", _terms("b1", "b2"))
-    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script))
+    result = run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, script))
     assert result.solved and result.depth == 3
     assert ("pick_other_left", "b1") in result.network.graphs[1].excluded
     assert result.network.graphs[2].excluded == set()
@@ -140,7 +143,7 @@ def test_the_depth_limit_stops_the_network() -> None:
     target_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN)]
     script = [*target_fails, *_store_left("b1"), *target_fails, *_store_left("b2")]
     scene = TableScene("red", _terms("b1", "b2", "b3"))
-    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script), depth_limit=2)
+    result = run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, script), depth_limit=2)
     assert result.status is PlanStatus.DEPTH_LIMIT and result.depth == 2
     assert [m.object_id for m in result.moved] == ["b1", "b2"]
     assert result.network.transitions == [Transition(0, 1, R.FAILURE_TERMINAL)]
@@ -149,7 +152,7 @@ def test_the_depth_limit_stops_the_network() -> None:
 def test_an_unreachable_target_ends_before_the_first_graph() -> None:
     scene = TableScene("red", _terms("b1"), unreachable=[("red", L), ("red", Rt)])
     executor = ScriptedExecutor(scene, [])
-    result = run_plan(clutter_domain(), scene, executor)
+    result = run_plan(pick_only_domain(), scene, executor)
     assert result.status is PlanStatus.TARGET_UNREACHABLE
     assert result.depth == 0 and executor.sent == [] and result.counts.graphs == 0
     assert result.message == "target 'red' is out of reach of left, right"
@@ -159,7 +162,7 @@ def test_a_target_reachable_by_one_arm_is_tried_with_that_arm_only() -> None:
     scene = TableScene("red", _terms("b1"), unreachable=[("red", L)])
     # The goal area is the left arm's: the right arm hands the target over before it is placed.
     script: list[Step] = [("pick", "red", "right", OK), ("handover", "red", "right", OK), ("place", "red", "left", OK)]
-    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script))
+    result = run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, script))
     assert result.solved and result.moved == (MovedObject("red", (Rt, L), 0),)
 
 
@@ -167,7 +170,7 @@ def test_cancellation_between_tasks_keeps_the_partial_result() -> None:
     scene = TableScene("red", _terms("b1"))
     executor = ScriptedExecutor(scene, [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
                                         ("pick", "b1", "left", OK)])
-    result = run_plan(clutter_domain(), scene, executor, cancel=lambda: len(executor.sent) >= 3)
+    result = run_plan(pick_only_domain(), scene, executor, cancel=lambda: len(executor.sent) >= 3)
     assert result.status is PlanStatus.INTERRUPTED
     assert result.moved == (MovedObject("b1", (L,), 0),) and len(executor.sent) == 3
     assert result.network.graphs[0].status is GraphStatus.ABANDONED
@@ -177,7 +180,7 @@ def test_ctrl_c_in_the_executor_ends_the_run_as_interrupted() -> None:
     scene = TableScene("red", _terms("b1"))
     executor = ScriptedExecutor(scene, [("pick", "red", "left", NO_PLAN)], interrupt_at=1)
     seen: list[str] = []
-    result = run_plan(clutter_domain(), scene, executor, observer=lambda e: seen.append(type(e).__name__))
+    result = run_plan(pick_only_domain(), scene, executor, observer=lambda e: seen.append(type(e).__name__))
     assert result.status is PlanStatus.INTERRUPTED and result.depth == 1
     assert seen[-2:] == ["GraphEnded", "PlanFinished"]
     assert result.network.graphs[0].status is GraphStatus.ABANDONED
@@ -195,7 +198,7 @@ def test_task_planning_time_excludes_the_executor_the_observer_and_the_scene() -
     scene = SlowReachScene("red", _terms("b1"))
     executor = ScriptedExecutor(scene, [("pick", "red", "left", OK), ("place", "red", "left", OK)], sleep_s=0.05)
     start = time.perf_counter()
-    result = run_plan(clutter_domain(), scene, executor, observer=lambda e: time.sleep(0.01))
+    result = run_plan(pick_only_domain(), scene, executor, observer=lambda e: time.sleep(0.01))
     wall = time.perf_counter() - start
     assert result.solved and wall >= 0.1
     # 2 arms for the target up front, then 2 target picks and 2 other picks: 6 slow answers
@@ -206,7 +209,7 @@ def test_task_planning_time_excludes_the_executor_the_observer_and_the_scene() -
 def test_an_unknown_strategy_is_refused() -> None:
     scene = TableScene("red", _terms("b1"))
     with pytest.raises(ValueError, match="unknown selection strategy"):
-        run_plan(clutter_domain(), scene, ScriptedExecutor(scene, []), strategy="nope")
+        run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, []), strategy="nope")
 
 
 def test_the_loop_follows_another_domain_with_logical_steps() -> None:
@@ -244,7 +247,7 @@ def test_an_execution_failure_that_moved_nothing_chooses_again_instead_of_growin
     script = [("pick", "red", "left", EXEC_FAILED),  # e.g. the left hand still holds something
               ("pick", "red", "right", OK), ("handover", "red", "right", OK), ("place", "red", "left", OK)]
     scene = TableScene("red", _terms("b1"))
-    result = run_plan(clutter_domain(), scene, _NothingMovedExecutor(scene, script))
+    result = run_plan(pick_only_domain(), scene, _NothingMovedExecutor(scene, script))
     assert result.solved and result.depth == 1
     assert ("pick_target_left", "red") in result.network.graphs[0].excluded
 
@@ -253,6 +256,71 @@ def test_an_execution_failure_after_moving_grows_a_graph_on_the_same_configurati
     script = [("pick", "red", "left", EXEC_FAILED),  # the grasp slipped: the robot did move
               ("pick", "red", "left", OK), ("place", "red", "left", OK)]
     scene = TableScene("red", _terms("b1"))
-    result = run_plan(clutter_domain(), scene, ScriptedExecutor(scene, script))
+    result = run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, script))
     assert result.solved and result.depth == 2
     assert [t.reason for t in result.network.transitions] == [R.EXECUTION_FAILURE]
+
+
+_EVERY_PICK_FAILS: list[Step] = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
+                                 ("pick", "b1", "left", NO_IK), ("pick", "b1", "right", NO_PLAN)]
+
+
+@pytest.mark.parametrize("retries", [0, 3])
+def test_idle_retries_bounds_the_graphs_grown_on_one_configuration(retries: int) -> None:
+    scene = TableScene("red", _terms("b1"))
+    executor = ScriptedExecutor(scene, _EVERY_PICK_FAILS * (retries + 1))
+    result = run_plan(pick_only_domain(), scene, executor, idle_retries=retries)
+    assert result.status is PlanStatus.NO_FEASIBLE_STATE and result.depth == retries + 1
+    assert executor.script == []
+
+
+def test_without_idle_retries_an_idle_configuration_is_retried_until_the_depth_limit() -> None:
+    scene = TableScene("red", _terms("b1"))
+    result = run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, _EVERY_PICK_FAILS * 5), depth_limit=5)
+    assert result.status is PlanStatus.DEPTH_LIMIT and result.depth == 5
+
+
+def test_an_object_no_hand_can_pick_is_pushed_and_the_next_graph_grows() -> None:
+    script = [*_EVERY_PICK_FAILS, ("push", "b1", "left", OK),  # G0: pushed aside
+              ("pick", "red", "left", OK), ("place", "red", "left", OK)]  # G1: the target is free
+    scene = TableScene("red", _terms("b1"))
+    executor = ScriptedExecutor(scene, script)
+    result = run_plan(clutter_domain(), scene, executor)
+    assert result.solved and result.depth == 2 and executor.script == []
+    assert result.network.graphs[0].terminal == "object_pushed"
+    assert result.pushed == ("b1",) and [m.object_id for m in result.rearranged] == ["b1"]
+
+
+def test_storage_and_table_out_of_room_end_with_storage_full() -> None:
+    script = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN),
+              ("pick", "b1", "right", OK), ("place", "b1", "right", AckStatus.NO_ROOM),
+              ("place", "b1", "right", AckStatus.NO_ROOM)]
+    scene = TableScene("red", _terms("b1"), unreachable=[("b1", Arm.LEFT)])
+    executor = ScriptedExecutor(scene, script)
+    result = run_plan(pick_only_domain(), scene, executor)
+    assert result.status is PlanStatus.STORAGE_FULL and executor.script == []
+    assert [t.to for t in executor.sent[-2:]] == [Place.STORAGE, Place.TABLE]
+
+
+class _FaultyExecutor(ScriptedExecutor):
+    """Marks the scripted execution failures as injected grasp misses."""
+
+    def execute(self, task):  # type: ignore[no-untyped-def]
+        ack = super().execute(task)
+        if ack.status is EXEC_FAILED:
+            from dataclasses import replace
+
+            return replace(ack, faults=("grasp_miss",))
+        return ack
+
+
+def test_injected_faults_are_events_and_counted() -> None:
+    script = [("pick", "red", "left", EXEC_FAILED), ("pick", "red", "left", EXEC_FAILED),
+              ("pick", "red", "left", OK), ("place", "red", "left", OK)]
+    scene = TableScene("red", _terms("b1"))
+    events: list[object] = []
+    result = run_plan(pick_only_domain(), scene, _FaultyExecutor(scene, script), observer=events.append)
+    assert result.solved and result.depth == 3  # each fault grows a graph on the same configuration
+    assert result.faults_injected == {"grasp_miss": 2}
+    faults = [e for e in events if type(e).__name__ == "FaultInjected"]
+    assert [(e.graph, e.kind) for e in faults] == [(0, "grasp_miss"), (1, "grasp_miss")]  # type: ignore[attr-defined]

@@ -8,8 +8,8 @@ from tmp_idan_cli.task_planner.protocol import AckStatus, Task
 from tmp_idan_cli.tmp_interface.skills import SKILLS
 
 
-def test_registry_names_the_three_skills() -> None:
-    assert set(SKILLS) == {"pick", "handover", "place"}
+def test_registry_names_the_four_skills() -> None:
+    assert set(SKILLS) == {"pick", "handover", "place", "push"}
 
 
 def test_pick_lifts_a_free_cylinder(free_scene) -> None:  # type: ignore[no-untyped-def]

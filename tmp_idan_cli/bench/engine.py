@@ -35,9 +35,18 @@ def _held(child: str, parent: str, cost: float, action: dict[str, str]) -> dict[
     return {"children": [child], "parent": parent, "object": "held", "cost": cost, "actions": [action]}
 
 
-def _other_cost(gripper: str) -> dict[str, Any]:
+def _other_cost(gripper: str, constant: float = 10) -> dict[str, Any]:
     terms = {"target_distance": 4.0, "base_distance": 0.5, gripper: 0.5, "size": 1.0}
-    return {"constant": 10, "terms": terms}
+    return {"constant": constant, "terms": terms}
+
+
+def _resume(selector: str, hand: str, parent: str) -> dict[str, Any]:
+    return {"children": ["init"], "parent": parent, "object": selector, "when": [f"held_{hand}"], "cost": 0}
+
+
+def _push(arm: str) -> dict[str, Any]:
+    return {"children": ["init"], "parent": "object_pushed", "object": "other", "when": ["reachable"],
+            "cost": _other_cost(f"{arm}_gripper_distance", 12), "actions": [{"skill": "push", "arm": arm}]}
 
 
 def clutter_domain() -> Domain:
@@ -48,9 +57,15 @@ def clutter_domain() -> Domain:
         "nodes": {
             "target_held_left": {}, "target_held_right": {}, "object_held_left": {},
             "object_held_right": {}, "target_retrieved": {"terminal": "success"},
-            "object_stored": {"terminal": "failure"},
+            "object_stored": {"terminal": "failure"}, "object_buffered": {"terminal": "failure"},
+            "object_pushed": {"terminal": "failure"},
         },
         "hyper_arcs": {
+            # A hand still full from a failed skill: the next graph resumes from what it holds.
+            "resume_target_left": _resume("target", "left", "target_held_left"),
+            "resume_target_right": _resume("target", "right", "target_held_right"),
+            "resume_object_left": _resume("other", "left", "object_held_left"),
+            "resume_object_right": _resume("other", "right", "object_held_right"),
             "pick_target_left": _pick("left", "target", "target_held_left",
                                       {"constant": 0, "terms": {"left_gripper_distance": 1.0}}),
             "pick_target_right": _pick("right", "target", "target_held_right",
@@ -66,6 +81,10 @@ def clutter_domain() -> Domain:
                                {"skill": "handover", "arm": "left", "to": "right"}),
             "store": _held("object_held_right", "object_stored", 1,
                            {"skill": "place", "arm": "right", "to": "storage"}),
+            "buffer": _held("object_held_right", "object_buffered", 3,
+                            {"skill": "place", "arm": "right", "to": "table"}),
+            "push_other_left": _push("left"),
+            "push_other_right": _push("right"),
         },
     })
 

@@ -12,11 +12,6 @@ from typing import Annotated, Any, Union
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, field_validator
 
-# The skills the TMP interface registers (``tmp_interface/skills.py``).  A plain tuple here so that
-# validating a domain never imports the TMP interface, pybullet or OMPL.
-KNOWN_SKILLS: tuple[str, ...] = ("pick", "handover", "place")
-
-
 class _Frozen(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
@@ -62,11 +57,15 @@ class Condition(str, Enum):
     OBJECT_IS_TARGET = "object_is_target"
     OBJECT_IS_NOT_TARGET = "object_is_not_target"
     REACHABLE = "reachable"  # every arm of the hyper-arc's actions can reach the object (IK, no obstacles)
+    # the object is in that gripper now: the virtual node's entry hyper-arcs resume from a full hand
+    HELD_LEFT = "held_left"
+    HELD_RIGHT = "held_right"
 
 
 class Place(str, Enum):
     STORAGE = "storage"
     GOAL = "goal"
+    TABLE = "table"  # a buffer: free table away from the target and its approach corridor
 
 
 # strict: a YAML ``true`` or ``"1"`` is a mistake, not the number 1 (ints are still accepted)
@@ -74,7 +73,7 @@ NonNegative = Annotated[float, Field(ge=0, strict=True)]
 
 
 class Action(_Frozen):
-    """One step of a hyper-arc: a skill looked up by name in the TMP interface's registry."""
+    """One step of a hyper-arc: a skill named in ``schema/skill_catalogue.py``."""
 
     skill: str
     arm: Arm

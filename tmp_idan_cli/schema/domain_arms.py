@@ -1,9 +1,11 @@
 """Schema layer: which arm holds the bound object along a domain's paths (a semantic check).
 
 Each node gets the set of possible holders (``left``, ``right`` or nobody) when it is achieved,
-starting from "nobody" at the virtual node (or the leaves), to a fixpoint.  ``pick`` needs empty
-grippers and makes its arm the holder, ``handover`` needs the giving arm to hold, ``place`` needs
-its arm to hold and empties it.  An action wrong on every path is an error; wrong on some, a warning.
+starting from "nobody" at the virtual node (or the leaves), to a fixpoint.  What each skill needs
+and leaves (``pick`` needs the object on the table and makes its arm the holder, ``handover`` passes
+it on, ``place`` and ``push`` leave it with nobody) is read from ``schema/skill_catalogue.py``.  A
+hyper-arc guarded by ``held_left`` / ``held_right`` binds the object that hand holds already.  An
+action wrong on every path is an error; wrong on some, a warning.
 """
 
 from __future__ import annotations
@@ -11,7 +13,8 @@ from __future__ import annotations
 from typing import Protocol
 
 from tmp_idan_cli.errors import Problem, Severity
-from tmp_idan_cli.schema.domain import Action, Arm, Domain
+from tmp_idan_cli.schema.domain import Action, Arm, Condition, Domain, HyperArc
+from tmp_idan_cli.schema.skill_catalogue import SKILL_CATALOGUE, After, Needs
 
 Holder = Arm | None
 
@@ -23,13 +26,24 @@ class _Locator(Protocol):
 
 def _step(action: Action, holder: Holder) -> tuple[Holder, bool]:
     """The holder after the action, and whether the action is wrong in state ``holder``."""
-    if action.skill == "pick":
-        return action.arm, holder is not None
-    if action.skill == "handover":
-        return (action.to if isinstance(action.to, Arm) else holder), holder is not action.arm
-    if action.skill == "place":
-        return None, holder is not action.arm
-    return holder, False  # unknown skills are reported elsewhere
+    spec = SKILL_CATALOGUE.get(action.skill)
+    if spec is None:
+        return holder, False  # unknown skills are reported elsewhere
+    wrong = holder is not None if spec.needs is Needs.EMPTY else holder is not action.arm
+    if spec.after is After.ACTING_ARM:
+        return action.arm, wrong
+    if spec.after is After.RECEIVING_ARM:
+        return (action.to if isinstance(action.to, Arm) else holder), wrong
+    return None, wrong
+
+
+_HELD_BY = {Condition.HELD_LEFT: Arm.LEFT, Condition.HELD_RIGHT: Arm.RIGHT}
+
+
+def _entering(arc: HyperArc, holders: set[Holder]) -> set[Holder]:
+    """The holders as the arc's actions begin: a ``held_*`` guard says who holds the object."""
+    guarded = {_HELD_BY[c] for c in arc.when if c in _HELD_BY}
+    return set(guarded) if guarded else holders
 
 
 def _describe(holders: set[Holder]) -> str:
@@ -49,7 +63,7 @@ def holders(domain: Domain) -> dict[str, set[Holder]]:
         for arc in domain.hyper_arcs.values():
             if not all(c in state for c in arc.children):
                 continue
-            current = set().union(*(state[c] for c in arc.children))
+            current = _entering(arc, set().union(*(state[c] for c in arc.children)))
             for action in arc.actions:
                 current = {_step(action, h)[0] for h in current}
             known = state.setdefault(arc.parent, set())
@@ -66,7 +80,7 @@ def check_arms(domain: Domain, at: _Locator) -> list[Problem]:
     for name, arc in domain.hyper_arcs.items():
         if not all(c in state for c in arc.children):
             continue  # never fires: the reachability check says so
-        current: set[Holder] = set().union(*(state[c] for c in arc.children))
+        current: set[Holder] = _entering(arc, set().union(*(state[c] for c in arc.children)))
         for i, action in enumerate(arc.actions):
             wrong = {h for h in current if _step(action, h)[1]}
             if wrong:

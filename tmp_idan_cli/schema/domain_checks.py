@@ -20,7 +20,6 @@ from typing import Protocol
 
 from tmp_idan_cli.errors import Problem, Severity
 from tmp_idan_cli.schema.domain import (
-    KNOWN_SKILLS,
     Arm,
     Condition,
     Domain,
@@ -30,6 +29,7 @@ from tmp_idan_cli.schema.domain import (
     Terminal,
 )
 from tmp_idan_cli.schema.domain_arms import check_arms
+from tmp_idan_cli.schema.skill_catalogue import KNOWN_SKILLS, SKILL_CATALOGUE, Takes
 from tmp_idan_cli.schema.yaml_positions import KeyPath
 
 _BINDING = (ObjectSelector.TARGET, ObjectSelector.OTHER, ObjectSelector.ANY)
@@ -216,19 +216,20 @@ def _check_actions(name: str, arc: HyperArc, at: Locator) -> list[Problem]:
     out: list[Problem] = []
     for i, action in enumerate(arc.actions):
         where: KeyPath = ("hyper_arcs", name, "actions", i)
-        if action.skill not in KNOWN_SKILLS:
+        spec = SKILL_CATALOGUE.get(action.skill)
+        if spec is None:
             out.append(at.problem(where + ("skill",), f"unknown skill '{action.skill}' "
                                   f"(known: {', '.join(KNOWN_SKILLS)})"))
-        elif action.skill == "place" and not isinstance(action.to, Place):
+        elif spec.takes is Takes.PLACE and (not isinstance(action.to, Place) or action.to not in spec.places):
             out.append(at.problem(where + ("to",) if action.to else where,
-                                  "place needs 'to: storage' or 'to: goal'"))
-        elif action.skill == "handover" and not isinstance(action.to, Arm):
+                                  f"{spec.name} needs {spec.to_hint()}"))
+        elif spec.takes is Takes.OTHER_ARM and not isinstance(action.to, Arm):
             out.append(at.problem(where + ("to",) if action.to else where,
-                                  "handover needs 'to: left' or 'to: right' (the receiving arm)"))
-        elif action.skill == "handover" and action.to is action.arm:
-            out.append(at.problem(where + ("to",), f"handover from the {action.arm.value} arm to itself"))
-        elif action.skill == "pick" and action.to is not None:
-            out.append(at.problem(where + ("to",), "pick takes no 'to'"))
+                                  f"{spec.name} needs {spec.to_hint()}"))
+        elif spec.takes is Takes.OTHER_ARM and action.to is action.arm:
+            out.append(at.problem(where + ("to",), f"{spec.name} from the {action.arm.value} arm to itself"))
+        elif spec.takes is Takes.NOTHING and action.to is not None:
+            out.append(at.problem(where + ("to",), f"{spec.name} takes no 'to'"))
     if Condition.REACHABLE in arc.when and not arc.actions:
         out.append(at.problem(("hyper_arcs", name, "when"), "'reachable' with no actions always holds",
                               severity=_WARNING))
@@ -256,7 +257,8 @@ def _check_suspicious(domain: Domain, at: Locator) -> list[Problem]:
                                   f"(same children and parent '{arc.parent}')", at_key=True, severity=_WARNING))
         else:
             seen[key] = name
-        if arc.object in _BINDING and not arc.actions:
+        resumes = any(c in (Condition.HELD_LEFT, Condition.HELD_RIGHT) for c in arc.when)
+        if arc.object in _BINDING and not arc.actions and not resumes:  # resuming from a full hand needs none
             out.append(at.problem(("hyper_arcs", name, "object"), f"'{name}' binds an object but has no "
                                   "actions", severity=_WARNING))
     return out

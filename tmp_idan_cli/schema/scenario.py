@@ -81,6 +81,22 @@ class Limits(_Frozen):
     motion_checks: Annotated[int, Field(strict=True, ge=2)] | None = None
     # re-executions of a failed trajectory before acknowledging execution_failed
     execution_retries: Annotated[int, Field(strict=True, ge=0)] = 0
+    idle_retries: Annotated[int, Field(strict=True, ge=0)] | None = Field(
+        default=None,
+        description="Graphs grown again on a configuration where the last one found no feasible state "
+        "(their motion queries get doubled check budgets); null retries until limits.depth, the "
+        "paper's probabilistic completeness.",
+    )
+
+
+class Faults(_Frozen):
+    """Injected failures, drawn from their own seeded generator so that a run reproduces."""
+
+    grasp_miss: Fraction = Field(default=0.0, description="Probability that a pick's fingers close on nothing.")
+    slip: Fraction = Field(default=0.0, description="Probability that a carried object drops from the hand "
+                           "during a handover or a place.")
+    seed: Annotated[int, Field(strict=True)] | None = Field(
+        default=None, description="Seed of the fault generator; default: the scenario's seed.")
 
 
 class Selection(str, Enum):
@@ -172,6 +188,7 @@ class _ScenarioBase(_Frozen):
     goal: Region = DEFAULT_GOAL
     limits: Limits = Limits()
     selection: Selection = Selection.PAPER
+    faults: Faults = Faults()
     description: str | None = None
 
 

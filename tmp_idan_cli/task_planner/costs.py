@@ -77,6 +77,10 @@ class SceneColumns:
             self._timer.spent_s += perf_counter() - start
         return answers
 
+    @property
+    def scene(self) -> SceneView:
+        return self._scene
+
     def movable_objects(self) -> list[str]:
         """The objects on the table, sorted by id (the candidate order)."""
         start = perf_counter() if self._timer is not None else 0.0

@@ -44,6 +44,7 @@ def ack_json(ack: Acknowledgement) -> dict[str, Any]:
         "attempts": [attempt_json(a) for a in ack.attempts],
         "executions": ack.executions,
         "execution_s": ack.execution_s,
+        "faults": list(ack.faults),
     }
 
 
@@ -142,6 +143,18 @@ class Acknowledged(_Event):
 
 
 @dataclass(frozen=True)
+class FaultInjected(_Event):
+    """An injected failure (``faults:`` / ``--faults``) struck the task just acknowledged."""
+
+    graph: int | None
+    kind: str  # grasp_miss | slip
+    task: Task
+
+    def _fields(self) -> dict[str, Any]:
+        return {"kind": self.kind, "task": task_json(self.task)}
+
+
+@dataclass(frozen=True)
 class GraphEnded(_Event):
     """A graph left: ``terminal`` is the terminal node reached, ``reason`` the transition it causes."""
 
@@ -177,6 +190,7 @@ PlanEvent = Union[
     CandidateExcluded,
     TaskSent,
     Acknowledged,
+    FaultInjected,
     GraphEnded,
     PlanFinished,
 ]

@@ -3,7 +3,8 @@
 A hyper-arc is feasible when all its children are achieved, its parent is not, its object selector
 can be satisfied and its conditions hold for that object.  Selectors: ``target``/``other``/``any``
 give one candidate per matching object still on the table and only while no object is bound (a
-graph handles one object, as in the paper: it ends after a single re-arrangement); ``held`` needs
+graph handles one object, as in the paper: it ends after a single re-arrangement), or, guarded by
+``held_left``/``held_right``, per object that hand holds now (a graph resuming from a full hand); ``held`` needs
 the bound object; no selector gives one candidate with the bound object, if any — or with no object
 when the hyper-arc has no actions (a purely logical step).  A hyper-arc with actions and no object
 to act on cannot be grounded and is not feasible.
@@ -21,7 +22,7 @@ from typing import Iterator, NamedTuple, Sequence
 
 from tmp_idan_cli.andor.augmented import AugmentedGraph
 from tmp_idan_cli.andor.graph import Arc
-from tmp_idan_cli.schema.domain import Condition, ObjectSelector
+from tmp_idan_cli.schema.domain import Arm, Condition, ObjectSelector
 from tmp_idan_cli.task_planner.costs import SceneColumns, SceneTimer, arc_costs
 from tmp_idan_cli.task_planner.protocol import SceneView
 
@@ -96,16 +97,23 @@ def next_feasible_states(
         else:
             if bound is not None:
                 continue
-            if table is None:
-                table = columns.movable_objects()
-            if selector is ObjectSelector.TARGET:
-                objects = [target] if target in table else []
-            elif selector is ObjectSelector.OTHER:
-                if others is None:
-                    others = [o for o in table if o != target]
-                objects = others
+            if arc.when and _HELD_CONDITIONS.intersection(arc.when):
+                pool: list[str] = _held_objects(arc, scene)  # resuming from a full hand
             else:
-                objects = table
+                if table is None:
+                    table = columns.movable_objects()
+                pool = table
+            if selector is ObjectSelector.TARGET:
+                objects = [target] if target in pool else []
+            elif selector is ObjectSelector.OTHER:
+                if pool is not table:
+                    objects = [o for o in pool if o != target]
+                else:
+                    if others is None:
+                        others = [o for o in table if o != target]
+                    objects = others
+            else:
+                objects = pool
         if arc.when:
             objects = _satisfying(arc, objects, target, columns)
         if objects:
@@ -117,7 +125,19 @@ def next_feasible_states(
 _new_tuple = tuple.__new__
 # Scene-only conditions first, reachability (inverse kinematics on the real scene) last, so the
 # expensive query runs only on objects that passed the cheap ones.
-_CONDITION_ORDER = {Condition.OBJECT_IS_TARGET: 0, Condition.OBJECT_IS_NOT_TARGET: 0, Condition.REACHABLE: 1}
+_CONDITION_ORDER = {Condition.OBJECT_IS_TARGET: 0, Condition.OBJECT_IS_NOT_TARGET: 0, Condition.HELD_LEFT: 0,
+                    Condition.HELD_RIGHT: 0, Condition.REACHABLE: 1}
+_HELD_CONDITIONS = frozenset({Condition.HELD_LEFT, Condition.HELD_RIGHT})
+_GUARDED_ARM = {Condition.HELD_LEFT: Arm.LEFT, Condition.HELD_RIGHT: Arm.RIGHT}
+
+
+def _held_objects(arc: Arc, scene: SceneView) -> list[str]:
+    """What the hands a ``held_*`` guard names hold now (a scene without ``held_by``: nothing)."""
+    held_by = getattr(scene, "held_by", None)
+    if held_by is None:
+        return []
+    found = [held_by(_GUARDED_ARM[c]) for c in arc.when if c in _GUARDED_ARM]
+    return sorted({o for o in found if o is not None})
 _ordered_conditions: dict[tuple[Condition, ...], tuple[Condition, ...]] = {}
 
 
@@ -144,6 +164,10 @@ def _satisfying(
             objects = [o for o in objects if o == target]
         elif condition is Condition.OBJECT_IS_NOT_TARGET:
             objects = [o for o in objects if o is not None and o != target]
+        elif condition in _GUARDED_ARM:
+            held_by = getattr(columns.scene, "held_by", None)
+            holding = held_by(_GUARDED_ARM[condition]) if held_by is not None else None
+            objects = [o for o in objects if o is not None and o == holding]
         elif condition is Condition.REACHABLE:
             # Every acting arm must reach the object; an arc without actions has nothing to reach with.
             if not arc.arms or None in objects:

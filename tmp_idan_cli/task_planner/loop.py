@@ -8,8 +8,12 @@ actions all come from the compiled ``AndOrGraph``; nothing here knows about clut
       all tasks succeed   → parent achieved; success terminal: SOLVED; failure terminal: grow
                             (failure_terminal); otherwise NextFeasibleStates again
       no_ik/no_motion_plan → exclude the candidate, NextOptimalState again
-      no candidate left    → grow (no_candidates), unless this graph and the previous one both
-                            made no progress on one configuration: NO_FEASIBLE_STATE
+      no candidate left    → grow (no_candidates), unless more than ``idle_retries`` graphs in a
+                            row made no progress on one configuration: NO_FEASIBLE_STATE (the
+                            default, None, retries until the depth limit: each retry's motion
+                            queries get a larger check budget, so the search stays complete);
+                            if the graph's object found no room in storage nor on the table:
+                            STORAGE_FULL
       execution_failed     → grow on the current configuration (execution_failure)
       dead end             → a graph that made progress and then ran out of candidates excludes
                             its first choice from the following graphs until one reaches a terminal
@@ -29,7 +33,7 @@ from typing import Callable
 from tmp_idan_cli.andor.augmented import AugmentedGraph, GraphStatus
 from tmp_idan_cli.andor.graph import AndOrGraph
 from tmp_idan_cli.andor.network import GraphNetwork, TransitionReason
-from tmp_idan_cli.schema.domain import Domain, Terminal
+from tmp_idan_cli.schema.domain import Domain, Place, Terminal
 from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.task_planner.feasible import Candidate, FeasibleSet, next_feasible_states
 from tmp_idan_cli.task_planner.optimal import next_optimal_state
@@ -64,6 +68,7 @@ def run_plan(
     executor: TaskExecutor,
     *,
     depth_limit: int | None = 100,
+    idle_retries: int | None = None,
     strategy: str = "paper",
     observer: ev.Observer | None = None,
     cancel: Cancel | None = None,
@@ -75,7 +80,7 @@ def run_plan(
     partial result.
     """
     graph = domain if isinstance(domain, AndOrGraph) else AndOrGraph.from_domain(domain)
-    return _Run(graph, scene, executor, depth_limit, strategy, observer, cancel).run()
+    return _Run(graph, scene, executor, depth_limit, strategy, observer, cancel, idle_retries).run()
 
 
 class _Run:
@@ -88,8 +93,11 @@ class _Run:
         strategy: str,
         observer: ev.Observer | None,
         cancel: Cancel | None,
+        idle_retries: int | None = None,
     ):
         self.graph = graph
+        self.idle_retries = idle_retries
+        self.no_room: set[Place] = set()  # destinations that reported no free spot in this graph
         self.scene = scene
         self.executor = executor
         self.strategy = get_strategy(strategy)
@@ -135,9 +143,9 @@ class _Run:
             named = ", ".join(a.value for a in arms) or "no arm (no hyper-arc acts on the target)"
             return PlanStatus.TARGET_UNREACHABLE, f"target {target!r} is out of reach of {named}"
         reason: TransitionReason | None = None
-        # The last graph ended with no candidate left and no progress: the configuration is the
-        # one the current graph starts from, and it already failed once.
-        previous_idle = False
+        # Graphs in a row that ended with no candidate left and no progress: each started from
+        # the configuration the one before failed on.
+        idle_streak = 0
         while True:
             if self.cancel():
                 return PlanStatus.INTERRUPTED, "cancelled"
@@ -157,12 +165,13 @@ class _Run:
                 return PlanStatus.SOLVED, f"target {target!r} retrieved at depth {self.network.depth}"
             if outcome is _Outcome.INTERRUPTED:
                 return PlanStatus.INTERRUPTED, "cancelled"
-            idle = outcome is _Outcome.NO_CANDIDATES and not g.progress
-            if idle and previous_idle:
-                # One retry is granted (motion planning is randomized); a third graph would see the
-                # same configuration again.
+            if outcome is _Outcome.NO_CANDIDATES and {Place.STORAGE, Place.TABLE} <= self.no_room:
+                return PlanStatus.STORAGE_FULL, "no room left in storage nor on the table for the object removed"
+            idle_streak = idle_streak + 1 if outcome is _Outcome.NO_CANDIDATES and not g.progress else 0
+            if idle_streak and self.idle_retries is not None and idle_streak > self.idle_retries:
+                # Motion planning is randomized and retries get larger budgets: idle_retries says
+                # how many times the same configuration is tried again.
                 return PlanStatus.NO_FEASIBLE_STATE, f"no feasible state left on configuration {g.label}"
-            previous_idle = idle
 
     def _remember_dead_end(self, g: AugmentedGraph, outcome: _Outcome) -> None:
         """A graph that made progress and then ran out of candidates was led astray by its first
@@ -177,6 +186,7 @@ class _Run:
 
     def _follow(self, g: AugmentedGraph) -> _Outcome:
         self.first_choice = None
+        self.no_room = set()
         candidates = self._feasible(g)
         while True:
             hint = self._hint()
@@ -247,6 +257,10 @@ class _Run:
             self.last_ack = ack
             self.state.count_ack(g.index, ack)
             self.state.emit(ev.Acknowledged(g.index, ack))
+            for fault in ack.faults:
+                self.state.emit(ev.FaultInjected(g.index, fault, task))
+            if ack.status is AckStatus.NO_ROOM and isinstance(task.to, Place):
+                self.no_room.add(task.to)
             if not ack.ok:
                 return ack.status
             g.progress = True  # the robot did something: the configuration has changed

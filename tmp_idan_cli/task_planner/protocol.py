@@ -30,6 +30,7 @@ class AckStatus(str, Enum):
     SUCCESS = "success"
     NO_IK = "no_ik"  # no collision-free inverse-kinematics solution for a needed pose
     NO_MOTION_PLAN = "no_motion_plan"  # the motion planner found no path within its bound
+    NO_ROOM = "no_room"  # the destination has no free spot left (storage, or the table's buffers)
     EXECUTION_FAILED = "execution_failed"  # planned, executed, but perception says it did not work
 
 
@@ -54,6 +55,7 @@ class Acknowledgement:
     attempts: tuple[MotionAttempt, ...] = ()
     executions: int = 0  # trajectories actually executed in the simulator
     execution_s: float = 0.0  # simulated-execution wall time
+    faults: tuple[str, ...] = ()  # injected failures that struck this task (``grasp_miss``, ``slip``)
 
     @property
     def ok(self) -> bool:

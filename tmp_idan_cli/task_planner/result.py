@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any
 
@@ -15,7 +15,9 @@ class PlanStatus(str, Enum):
     SOLVED = "solved"  # a graph reached the success terminal
     DEPTH_LIMIT = "depth_limit"  # the network reached ``limits.depth`` graphs unsolved
     TARGET_UNREACHABLE = "target_unreachable"  # no arm could reach the target even on a clear table
-    NO_FEASIBLE_STATE = "no_feasible_state"  # two graphs in a row on one configuration had no candidate left
+    # limits.idle_retries + 1 graphs in a row on one configuration had no candidate left
+    NO_FEASIBLE_STATE = "no_feasible_state"
+    STORAGE_FULL = "storage_full"  # an object found no room in storage nor on the table's buffers
     INTERRUPTED = "interrupted"  # cancelled (Ctrl-C); the result holds what was done so far
 
 
@@ -64,6 +66,8 @@ class PlanResult:
     task_planning_s: float
     target: str
     message: str = ""
+    pushed: tuple[str, ...] = ()  # objects pushed aside, in order (once per successful push)
+    faults_injected: dict[str, int] = field(default_factory=dict)  # injected failure kind → count
 
     @property
     def solved(self) -> bool:
@@ -97,6 +101,8 @@ class PlanResult:
             "depth": self.depth,
             "moved": [m.to_json() for m in self.moved],
             "counts": self.counts.to_json(),
+            "pushed": list(self.pushed),
+            "faults_injected": dict(self.faults_injected),
             "task_planning_s": self.task_planning_s,
             "network": self.network.to_json(),
         }

@@ -49,6 +49,8 @@ class RunState:
         self._observer = observer
         self._counts: dict[str, float] = dict(PlanCounts().__dict__)
         self._moved: list[tuple[str, list[Arm], int]] = []
+        self._pushed: list[str] = []
+        self._faults: dict[str, int] = {}
 
     @property
     def observing(self) -> bool:
@@ -75,6 +77,10 @@ class RunState:
         c["motion_planning_s"] += sum(a.time_s for a in ack.attempts)
         c["executions"] += ack.executions
         c["execution_s"] += ack.execution_s
+        for fault in ack.faults:
+            self._faults[fault] = self._faults.get(fault, 0) + 1
+        if ack.ok and ack.task.skill == "push":
+            self._pushed.append(ack.task.object_id)
         if ack.ok:
             task = ack.task
             arms = [task.arm] + ([task.to] if isinstance(task.to, Arm) else [])
@@ -95,7 +101,8 @@ class RunState:
         values = {**self._counts, "graphs": network.depth, "scene_query_s": scene_s}
         counts = PlanCounts(**values)  # type: ignore[arg-type]
         moved = tuple(MovedObject(o, tuple(arms), g) for o, arms, g in self._moved)
-        return PlanResult(status, network, moved, counts, engine_s, target, message)
+        return PlanResult(status, network, moved, counts, engine_s, target, message, tuple(self._pushed),
+                          dict(sorted(self._faults.items())))
 
 
 def target_arms(graph: AndOrGraph) -> tuple[Arm, ...]:

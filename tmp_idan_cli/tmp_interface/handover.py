@@ -10,7 +10,7 @@ from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
 from tmp_idan_cli.tmp_interface.grasps import SHOULDER_XY, below_top_grasp_z, side_grasps, top_grasps
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge
 from tmp_idan_cli.tmp_interface.pick import LIFTED_MARGIN, GraspPlan
-from tmp_idan_cli.tmp_interface.recovery import put_back, retreat_to_home
+from tmp_idan_cli.tmp_interface.recovery import put_back, retreat_to_home, slipped
 from tmp_idan_cli.world.scene_builder import yaw_of
 from tmp_idan_cli.world.transforms import Pose, axis, compose, quat_mul, yaw_quat
 
@@ -87,17 +87,18 @@ def handover(tk: MotionToolkit, task: Task) -> Acknowledgement:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {taker.value} arm is not empty")
     plans = _giver_plans(tk, giver, taker, oid)
     if not plans:
-        put_back(tk, ep, giver, oid)
-        return acknowledge(AckStatus.NO_IK, task, ep, f"no handover pose for {oid}")
+        return acknowledge(AckStatus.NO_IK, task, ep, f"no handover pose for {oid}" + _back_note(tk, ep, giver, oid))
     path = None
     for hp in plans[:2]:
         path = tk.plan(ep, giver, tk.kb.arm_joints(giver), hp.q_giver, f"carry {oid} to handover")
         if path is not None:
             break
     if path is None:
-        put_back(tk, ep, giver, oid)
-        return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path bringing {oid} to the handover pose")
-    tk.execute(ep, giver, path)
+        return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path bringing {oid} to the handover pose"
+                           + _back_note(tk, ep, giver, oid))
+    if not tk.carry(ep, giver, path):
+        retreat_to_home(tk, ep, giver)
+        return slipped(tk, ep, task)
     tk.refresh()
     # The taker's grasp comes from the object's perceived pose, not the nominal one.
     return _take(tk, ep, task, giver, taker, oid)
@@ -116,8 +117,8 @@ def _take(tk: MotionToolkit, ep: Episode, task: Task, giver: Arm, taker: Arm, oi
             continue
         if not tk.approach_and_close(ep, taker, path, approach, oid):
             retreat_to_home(tk, ep, taker)
-            put_back(tk, ep, giver, oid)
-            return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {taker.value} fingers missed {oid}")
+            return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {taker.value} fingers missed {oid}"
+                               + _back_note(tk, ep, giver, oid))
         sim.release_constraint(giver)
         sim.attach(taker, oid)
         tk.timed(ep, lambda: sim.open_gripper(giver))
@@ -128,5 +129,12 @@ def _take(tk: MotionToolkit, ep: Episode, task: Task, giver: Arm, taker: Arm, oi
         if o.held_by is not taker or base < sim.scene.table.height + LIFTED_MARGIN:
             return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} did not pass to the {taker.value} arm")
         return acknowledge(AckStatus.SUCCESS, task, ep, f"handed {oid} from the {giver.value} to the {taker.value} arm")
-    put_back(tk, ep, giver, oid)
-    return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"the {taker.value} arm found no way to take {oid}")
+    return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"the {taker.value} arm found no way to take {oid}"
+                       + _back_note(tk, ep, giver, oid))
+
+
+def _back_note(tk: MotionToolkit, ep: Episode, giver: Arm, oid: str) -> str:
+    """Put the object back (or on any free table spot) and say where it is, for the acknowledgement."""
+    if put_back(tk, ep, giver, oid):
+        return ""
+    return f"; {oid} is still in the {giver.value} hand" if tk.kb.held_by(giver) == oid else ""

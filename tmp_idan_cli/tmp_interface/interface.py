@@ -77,7 +77,7 @@ class TmpInterface:
                 break
             again = skill(self.toolkit, task)
             ack = replace(again, attempts=ack.attempts + again.attempts, executions=ack.executions + again.executions,
-                          execution_s=ack.execution_s + again.execution_s)
+                          execution_s=ack.execution_s + again.execution_s, faults=ack.faults + again.faults)
         return ack
 
     # ----- queries for the engine ---------------------------------------------------------------------

@@ -13,6 +13,7 @@ from tmp_idan_cli.motion.planner import plan_motion
 from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, MotionAttempt, Task
+from tmp_idan_cli.tmp_interface.faults import FaultInjector
 from tmp_idan_cli.world.ik import solve_ik
 from tmp_idan_cli.world.planning_world import PlanningWorld
 from tmp_idan_cli.world.simulation import Simulation
@@ -25,6 +26,9 @@ LINE_STEP = 0.01  # metres between IK waypoints along a straight Cartesian move
 LINE_MAX_JOINT_JUMP = 0.25  # rad between consecutive line waypoints: more means IK flipped branch
 LINE_SPEED = 0.5  # rad/s: Cartesian moves near objects go slower than free motions
 SEED_MODULUS = 2**32 - 2
+# limits.idle_retries' other half: a query that failed before (same arm, same purpose) gets twice
+# the budget of its last try, up to this many doublings, so a retried graph is not a mere repeat.
+MAX_BUDGET_DOUBLINGS = 4
 
 
 @dataclass
@@ -44,6 +48,8 @@ class MotionToolkit:
         self.world, self.sim, self.kb = world, sim, kb
         self.planner, self.limits, self.seed, self.cancel = planner, limits, seed, cancel
         self.query_count = 0
+        self.faults = FaultInjector(sim.scene.faults)
+        self.failed: dict[tuple[Arm, str], int] = {}  # how often each query failed so far
         # Where each object stood when last picked (x, y, surface z): a failed place puts it back.
         self.picked_from: dict[str, tuple[float, float, float]] = {}
 
@@ -87,13 +93,24 @@ class MotionToolkit:
     def plan(self, episode: Episode, arm: Arm, start: Sequence[float], goal: Sequence[float], purpose: str,
              ignored_objects: Iterable[str] = ()) -> tuple[Config, ...] | None:
         space = self.world.space(arm, ignored_objects)
+        time_s, checks = self.budget(arm, purpose)
         with self.world.saved():
-            result = plan_motion(space, start, goal, planner=self.planner, time_limit_s=self.limits.motion_time_s,
-                                 max_checks=self.limits.motion_checks, seed=self.next_seed(), cancel=self.cancel)
+            result = plan_motion(space, start, goal, planner=self.planner, time_limit_s=time_s,
+                                 max_checks=checks, seed=self.next_seed(), cancel=self.cancel)
         episode.attempts.append(MotionAttempt(planner=result.planner, arm=arm, purpose=purpose, solved=result.solved,
                                               time_s=result.time_s, validity_checks=result.validity_checks,
                                               path_length=result.path_length))
+        if not result.solved:
+            self.failed[(arm, purpose)] = self.failed.get((arm, purpose), 0) + 1
         return result.path if result.solved else None
+
+    def budget(self, arm: Arm, purpose: str) -> tuple[float, int]:
+        """(time bound, check budget) of a query: the limits' own, doubled for each earlier failure."""
+        from tmp_idan_cli.motion.planner import default_max_checks
+
+        scale = 2 ** min(self.failed.get((arm, purpose), 0), MAX_BUDGET_DOUBLINGS)
+        checks = self.limits.motion_checks or default_max_checks(self.limits.motion_time_s)
+        return self.limits.motion_time_s * scale, checks * scale
 
     # ----- execution ------------------------------------------------------------------------------
     def execute(self, episode: Episode, arm: Arm, path: Sequence[Sequence[float]], *, slow: bool = False) -> None:
@@ -109,6 +126,16 @@ class MotionToolkit:
         t0 = time.perf_counter()
         action()
         episode.execution_s += time.perf_counter() - t0
+
+    def carry(self, episode: Episode, arm: Arm, path: Sequence[Sequence[float]]) -> bool:
+        """Execute a path carrying the held object; False if an injected slip dropped it half-way."""
+        if not self.faults.strikes("slip"):
+            self.execute(episode, arm, path)
+            return True
+        self.execute(episode, arm, path[: max(1, len(path) // 2)])
+        self.timed(episode, lambda: self.sim.drop(arm))
+        self.refresh()
+        return False
 
     def approach_and_close(self, episode: Episode, arm: Arm, path: Sequence[Sequence[float]],
                            approach: Sequence[Sequence[float]], object_id: str) -> bool:
@@ -128,9 +155,10 @@ class MotionToolkit:
         return False
 
 
-def acknowledge(status: AckStatus, task: Task, episode: Episode, message: str = "") -> Acknowledgement:
+def acknowledge(status: AckStatus, task: Task, episode: Episode, message: str = "",
+                faults: tuple[str, ...] = ()) -> Acknowledgement:
     return Acknowledgement(status=status, task=task, message=message, attempts=tuple(episode.attempts),
-                           executions=episode.executions, execution_s=episode.execution_s)
+                           executions=episode.executions, execution_s=episode.execution_s, faults=faults)
 
 
 def joint_distance(a: Sequence[float], b: Sequence[float]) -> float:

@@ -90,6 +90,15 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
     tk.picked_from[oid] = (o.position[0], o.position[1], o.position[2] - o.spec.full_height / 2)
     if not tk.approach_and_close(ep, arm, path, approach, oid):
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the fingers closed on nothing: {oid} moved")
+    if tk.faults.strikes("grasp_miss"):
+        # Injected: the fingers slid off; the hand opens and backs away, the object stays put.
+        from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
+
+        tk.timed(ep, lambda: sim.open_gripper(arm))
+        tk.refresh()
+        retreat_to_home(tk, ep, arm)
+        return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the grasp of {oid} missed (injected fault)",
+                           faults=("grasp_miss",))
     sim.attach(arm, oid)
     tk.execute(ep, arm, lift, slow=True)
     tk.refresh()

@@ -1,4 +1,4 @@
-"""TMP interface: the place skill: carry the held object to a free storage slot or the goal, release."""
+"""TMP interface: the place skill: carry the held object to a free storage slot, the goal or a table buffer."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from tmp_idan_cli.schema.domain import Place
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge
 from tmp_idan_cli.tmp_interface.place_search import PlacePlan, place_plans, spots_in
-from tmp_idan_cli.tmp_interface.recovery import free_the_hand, put_back_note, retreat_to_home
+from tmp_idan_cli.tmp_interface.recovery import free_the_hand, put_back_note, retreat_to_home, slipped
 
 MAX_PLANNED = 2  # motion queries per place before giving up
 
@@ -19,8 +19,16 @@ def place(tk: MotionToolkit, task: Task) -> Acknowledgement:
     tk.refresh()
     if tk.kb.held_by(arm) != oid:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {arm.value} arm does not hold {oid}")
-    # storage slots come in order of preference (least crowded first); goal spots nearest first
-    plans = place_plans(tk, arm, oid, *spots_in(tk, oid, where), keep_order=where is Place.STORAGE)
+    # storage slots and buffers come in order of preference; goal spots nearest first
+    spots, surface_z = spots_in(tk, oid, where, arm)
+    if not spots:
+        # A full storage keeps the object in the hand: the domain's buffer (to: table) follows, or
+        # the next graph resumes from the hand.  Elsewhere the hand is emptied as after any failure.
+        if where is not Place.STORAGE:
+            free_the_hand(tk, ep, arm, oid)
+        return acknowledge(AckStatus.NO_ROOM, task, ep, f"no free spot left in {where.value} for {oid}"
+                           + put_back_note(tk, oid))
+    plans = place_plans(tk, arm, oid, spots, surface_z, keep_order=where is not Place.GOAL)
     if not plans:
         free_the_hand(tk, ep, arm, oid)
         return acknowledge(AckStatus.NO_IK, task, ep, f"no reachable free spot in {where.value} for {oid}"
@@ -37,14 +45,17 @@ def place(tk: MotionToolkit, task: Task) -> Acknowledgement:
 
 def _execute(tk: MotionToolkit, ep: Episode, task: Task, where: Place, pp: PlacePlan, path) -> Acknowledgement:  # type: ignore[no-untyped-def]
     arm, oid, sim = task.arm, task.object_id, tk.sim
-    tk.execute(ep, arm, path)
+    if not tk.carry(ep, arm, path):
+        retreat_to_home(tk, ep, arm)
+        return slipped(tk, ep, task)
     tk.execute(ep, arm, pp.lower, slow=True)
     tk.timed(ep, lambda: sim.release(arm))
     tk.refresh()
     retreat_to_home(tk, ep, arm)
     o = tk.kb.obj(oid)
-    expected = Location.STORAGE if where is Place.STORAGE else Location.GOAL
+    expected = {Place.STORAGE: Location.STORAGE, Place.GOAL: Location.GOAL, Place.TABLE: Location.TABLE}[where]
     if o.location is not expected:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep,
                            f"{oid} ended {o.location.value} at ({o.position[0]:.3f}, {o.position[1]:.3f})")
     return acknowledge(AckStatus.SUCCESS, task, ep, f"placed {oid} in {where.value}")
+

@@ -6,7 +6,13 @@ from dataclasses import dataclass
 
 from tmp_idan_cli.schema.domain import Arm, Place
 from tmp_idan_cli.tmp_interface.motions import Config, MotionToolkit, joint_distance
-from tmp_idan_cli.tmp_interface.placements import free_slots, goal_positions, gripper_targets, object_place_pose
+from tmp_idan_cli.tmp_interface.placements import (
+    buffer_spots,
+    free_slots,
+    goal_positions,
+    gripper_targets,
+    object_place_pose,
+)
 from tmp_idan_cli.world.transforms import Pose
 
 MAX_CANDIDATES = 3  # placements kept for planning once found (IK is the cost of finding more)
@@ -20,14 +26,22 @@ class PlacePlan:
     lower: list[Config]
 
 
-def spots_in(tk: MotionToolkit, oid: str, where: Place) -> tuple[list[tuple[float, float]], float]:
-    """Candidate (x, y) spots and the surface height: free storage slots, or the goal's spots."""
+def spots_in(tk: MotionToolkit, oid: str, where: Place, arm: Arm = Arm.RIGHT) -> tuple[list[tuple[float, float]], float]:
+    """Candidate (x, y) spots and the surface height: free storage slots, the goal's spots, or
+    buffers on free table away from the target and its approach corridor (the arm's side first)."""
     scene = tk.sim.scene
+    radius = tk.kb.obj(oid).spec.footprint_radius
     if where is Place.STORAGE:
         region = scene.storage
         occupied = [(s.position[0], s.position[1], s.spec.footprint_radius)
                     for s in tk.kb.observation.objects.values() if s.id != oid and region.contains(*s.position[:2], -0.05)]
-        return free_slots(region, occupied, tk.kb.obj(oid).spec.footprint_radius), region.height
+        return free_slots(region, occupied, radius), region.height
+    if where is Place.TABLE:
+        occupied = [(s.position[0], s.position[1], s.spec.footprint_radius)
+                    for s in tk.kb.observation.objects.values() if s.id != oid]
+        target = tk.kb.obj(scene.target).position
+        side = 1.0 if arm is Arm.LEFT else -1.0
+        return buffer_spots(scene.table, occupied, radius, (target[0], target[1]), side), scene.table.height
     return goal_positions(scene.goal), scene.goal.height
 
 

@@ -1,4 +1,5 @@
-"""TMP interface: where a held object may go: free storage slots on a fixed grid, and the goal pose."""
+"""TMP interface: where a held object may go: free storage slots on a fixed grid, the goal pose, and
+buffer spots on free table away from the target."""
 
 from __future__ import annotations
 
@@ -104,3 +105,32 @@ def table_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float]
     grid = storage_slots(table)
     return free_slots(table, occupied, radius) if not grid else sorted(
         free_slots(table, occupied, radius), key=lambda s: (-side * round(s[1], 4), round(s[0], 4)))
+
+
+BUFFER_PITCH = 0.05  # table buffers: a finer grid than storage, the table is shared with the clutter
+BUFFER_TARGET_DISTANCE = 0.15  # a buffered object stays this far from the target's centre
+CORRIDOR_HALF_WIDTH = 0.08  # the strip from the target toward the robot its grasps come through
+BUFFER_FRONT_MARGIN = 0.05  # as the clutter: no object within 5 cm of the table's front edge
+
+
+def buffer_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float,
+                 target_xy: tuple[float, float], side: float) -> list[tuple[float, float]]:
+    """Free table spots out of the target's way: far from it, out of the strip between it and the
+    robot, the ``side``'s edge (+1 left, -1 right) first, then nearest the robot (easy to reach)."""
+    occ = list(occupied)
+    (x0, x1), (y0, y1) = ((table.center[0] - table.size[0] / 2 + BUFFER_FRONT_MARGIN, table.center[0] + table.size[0] / 2),
+                          (table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2))
+    m = radius + 0.01
+    nx, ny = int((x1 - x0 - 2 * m) / BUFFER_PITCH + 1e-6) + 1, int((y1 - y0 - 2 * m) / BUFFER_PITCH + 1e-6) + 1
+    tx, ty = target_xy
+    spots = []
+    for i in range(max(nx, 0)):
+        for j in range(max(ny, 0)):
+            s = (x0 + m + i * BUFFER_PITCH, y0 + m + j * BUFFER_PITCH)
+            if math.dist(s, target_xy) < BUFFER_TARGET_DISTANCE:
+                continue
+            if s[0] < tx + 0.02 and abs(s[1] - ty) < CORRIDOR_HALF_WIDTH:
+                continue
+            if all(math.dist(s, (x, y)) > r + radius + 0.012 for x, y, r in occ):
+                spots.append(s)
+    return sorted(spots, key=lambda s: (-side * round(s[1], 4), round(s[0], 4)))

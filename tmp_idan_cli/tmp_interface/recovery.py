@@ -1,15 +1,16 @@
 """TMP interface: recovery after a failed place or handover: return to empty hands and the home pose.
 
-The domain's virtual node stands for a configuration with empty grippers; an object left in a hand
-would make every later pick by that arm fail, so a failed place or handover puts the object back.
+An object left in a hand would make every later pick by that arm fail, so a failed place or
+handover puts the object back, or on any free table spot.  If even that fails the object stays in
+the hand and the domain's ``held_*`` entry hyper-arcs let the next graph resume from it.
 """
 
 from __future__ import annotations
 
 from tmp_idan_cli.schema.domain import Arm
-from tmp_idan_cli.task_planner.protocol import Task
-from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit
-from tmp_idan_cli.tmp_interface.place_search import place_plans
+from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
+from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge
+from tmp_idan_cli.tmp_interface.place_search import PlacePlan, place_plans
 from tmp_idan_cli.tmp_interface.placements import lifted, spots_around, table_spots
 from tmp_idan_cli.world import baxter_model as bm
 
@@ -40,25 +41,36 @@ def free_the_hand(tk: MotionToolkit, ep: Episode, arm: Arm, oid: str) -> None:
 
 
 def put_back(tk: MotionToolkit, ep: Episode, arm: Arm, oid: str) -> bool:
-    """Return a held object to where it was picked (or the nearest free table spot); True if done."""
+    """Return a held object to where it was picked, else to any free table spot; True if the hand is empty.
+
+    False leaves the object in the hand: the next graph then resumes from it (the domain's
+    ``held_left``/``held_right`` entry hyper-arcs), so a full hand never blocks the arm for good.
+    """
+    if tk.kb.held_by(arm) != oid:
+        return tk.kb.held_by(arm) is None
     origin = tk.picked_from.get(oid)
-    if origin is None or tk.kb.held_by(arm) != oid:
-        return False
-    x, y, surface_z = origin
-    # Its own spot first; if that is lost or out of reach, the nearest free spots on the table.
     occupied = [(o.position[0], o.position[1], o.spec.footprint_radius)
                 for o in tk.kb.observation.objects.values() if o.id != oid]
     radius = tk.kb.obj(oid).spec.footprint_radius
     table = tk.sim.scene.table
-    spots = spots_around((x, y), occupied, radius, table)
-    if (x, y) not in spots:
-        spots.insert(0, (x, y))
-    plans = place_plans(tk, arm, oid, spots, surface_z, keep_order=True)
-    if not plans:
-        # Handed over from the other arm, its spot may be out of this arm's reach: set it down
-        # anywhere free on the table, this arm's edge first.
-        side = 1.0 if arm is Arm.LEFT else -1.0
-        plans = place_plans(tk, arm, oid, table_spots(table, occupied, radius, side), table.height, keep_order=True)
+    if origin is not None:
+        x, y, surface_z = origin
+        # Its own spot first; if that is lost or out of reach, the nearest free spots on the table.
+        spots = spots_around((x, y), occupied, radius, table)
+        if (x, y) not in spots:
+            spots.insert(0, (x, y))
+        if _set_down(tk, ep, arm, oid, place_plans(tk, arm, oid, spots, surface_z, keep_order=True)):
+            return True
+        if tk.kb.held_by(arm) != oid:
+            return tk.kb.held_by(arm) is None
+    # Handed over from the other arm, its spot may be out of this arm's reach (or no path led
+    # there): set it down anywhere free on the table, this arm's edge first.
+    side = 1.0 if arm is Arm.LEFT else -1.0
+    anywhere = place_plans(tk, arm, oid, table_spots(table, occupied, radius, side), table.height, keep_order=True)
+    return _set_down(tk, ep, arm, oid, anywhere)
+
+
+def _set_down(tk: MotionToolkit, ep: Episode, arm: Arm, oid: str, plans: list[PlacePlan]) -> bool:
     for pp in plans[:MAX_PLANNED]:
         path = tk.plan(ep, arm, tk.kb.arm_joints(arm), pp.q_pre, f"put {oid} back")
         if path is None:
@@ -87,3 +99,10 @@ def retreat_to_home(tk: MotionToolkit, ep: Episode, arm: Arm) -> None:
     if path is not None:
         tk.execute(ep, arm, path)
     tk.refresh()
+
+
+def slipped(tk: MotionToolkit, ep: Episode, task: Task) -> Acknowledgement:
+    """The acknowledgement of a carry an injected slip cut short: the hand is empty, the object fell."""
+    o = tk.kb.obj(task.object_id)
+    return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{task.object_id} slipped from the {task.arm.value} "
+                       f"hand (injected fault) and ended {o.location.value}", faults=("slip",))

@@ -7,7 +7,8 @@ from typing import Any
 from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.task_planner.feasible import Candidate
 
-_ACK_STYLE = {"success": "green", "no_ik": "yellow", "no_motion_plan": "yellow", "execution_failed": "red"}
+_ACK_STYLE = {"success": "green", "no_ik": "yellow", "no_motion_plan": "yellow", "no_room": "yellow",
+              "execution_failed": "red"}
 
 
 def candidate_label(candidate: Candidate) -> str:
@@ -76,6 +77,9 @@ class TraceRenderer:
         style = _ACK_STYLE.get(ack.status.value, "white")
         message = f" — {ack.message}" if ack.message else ""
         self._print(f"ack [{style}]{ack.status.value}[/]{message}", 2)
+
+    def _on_FaultInjected(self, e: ev.FaultInjected) -> None:
+        self._print(f"[magenta]fault injected[/] {e.kind.replace('_', ' ')}: {e.task.skill} {e.task.object_id}", 2)
 
     def _on_GraphEnded(self, e: ev.GraphEnded) -> None:
         at = f" at {e.terminal}" if e.terminal else ""

@@ -167,6 +167,11 @@ class Simulation(ClientQueries):
         self.release_constraint(arm)
         self.open_gripper(arm, steps=90)
 
+    def drop(self, arm: Arm) -> None:
+        """Let go of the held object wherever the hand is (an injected slip) and let it fall and settle."""
+        self.release(arm)
+        self.step(240)
+
     def fingers_touch(self, arm: Arm, object_id: str) -> bool:
         """Whether both fingers of the arm are in contact with the object (a real grasp, not air)."""
         body = self.bodies.objects[object_id]

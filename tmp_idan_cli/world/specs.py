@@ -91,6 +91,19 @@ DEFAULT_GOAL = _region(scenario_defaults.DEFAULT_GOAL)
 
 
 @dataclass(frozen=True)
+class FaultSpec:
+    """Injected failure probabilities (``faults:`` in a scenario); all zero: none."""
+
+    grasp_miss: float = 0.0
+    slip: float = 0.0
+    seed: int = 0
+
+    @property
+    def any(self) -> bool:
+        return self.grasp_miss > 0 or self.slip > 0
+
+
+@dataclass(frozen=True)
 class SceneSpec:
     objects: tuple[ObjectSpec, ...]
     target: str
@@ -99,6 +112,7 @@ class SceneSpec:
     goal: RegionSpec = DEFAULT_GOAL
     limits: Limits = field(default_factory=Limits)
     seed: int = 0
+    faults: FaultSpec = FaultSpec()
 
     def object(self, object_id: str) -> ObjectSpec:
         for o in self.objects:
@@ -161,6 +175,11 @@ def scene_spec(scenario: Any) -> SceneSpec:
         execution_retries=int(_get(limits, "execution_retries", 0) or 0),
     )
     objects = tuple(object_spec(o) for o in (_get(scenario, "objects") or ()))
+    seed = int(_get(scenario, "seed", 0) or 0)
+    f = _get(scenario, "faults")
+    fault_seed = _get(f, "seed")
+    faults = FaultSpec(grasp_miss=float(_get(f, "grasp_miss", 0.0) or 0.0), slip=float(_get(f, "slip", 0.0) or 0.0),
+                       seed=int(fault_seed) if fault_seed is not None else seed)
     return SceneSpec(
         objects=objects,
         target=str(_get(scenario, "target")),
@@ -168,5 +187,6 @@ def scene_spec(scenario: Any) -> SceneSpec:
         storage=_region(_get(scenario, "storage"), DEFAULT_STORAGE),
         goal=_region(_get(scenario, "goal"), DEFAULT_GOAL),
         limits=lim,
-        seed=int(_get(scenario, "seed", 0) or 0),
+        seed=seed,
+        faults=faults,
     )

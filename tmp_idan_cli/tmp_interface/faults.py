@@ -1,0 +1,27 @@
+"""TMP interface: injected failures (``faults:``): a grasp that closes on nothing, a carried object that slips.
+
+The paper claims robustness to grasp and actuation failures; the simulated grasp never fails on its
+own (it is a fixed constraint once both fingers touch), so failures are injected here, at the
+moments a real one would strike.  Draws come from a generator of their own, seeded by the
+scenario, and happen in execution order, so a run with the same seed meets the same faults.
+"""
+
+from __future__ import annotations
+
+import random
+
+from tmp_idan_cli.world.specs import FaultSpec
+
+FAULT_KINDS = ("grasp_miss", "slip")
+
+
+class FaultInjector:
+    def __init__(self, spec: FaultSpec):
+        self.spec = spec
+        self._rng = random.Random(spec.seed)
+
+    def strikes(self, kind: str) -> bool:
+        """Whether a fault of ``kind`` strikes now; nothing is drawn when its probability is zero,
+        so adding one kind of fault leaves the other kind's draws as they were."""
+        p = getattr(self.spec, kind)
+        return p > 0 and self._rng.random() < p
