@@ -26,6 +26,7 @@ class PlanOptions:
     selection: str | None = None
     planner: str | None = None
     gui: bool = False
+    faults: dict[str, float] | None = None  # --faults: overrides the scenario's faults key by key
 
 
 def effective_scenario(loaded: LoadedScenario, options: PlanOptions) -> Scenario:
@@ -36,6 +37,11 @@ def effective_scenario(loaded: LoadedScenario, options: PlanOptions) -> Scenario
         updates["seed"] = options.seed
     if options.depth_limit is not None:
         updates["limits"] = scenario.limits.model_copy(update={"depth": options.depth_limit})
+    if options.faults:
+        merged = {**scenario.faults.model_dump(), **options.faults}
+        if "seed" in merged and merged["seed"] is not None:
+            merged["seed"] = int(merged["seed"])
+        updates["faults"] = type(scenario.faults).model_validate(merged)
     return scenario.model_copy(update=updates) if updates else scenario
 
 
@@ -83,6 +89,7 @@ def plan_scenario(
             tmpi.knowledge,
             tmpi,
             depth_limit=scenario.limits.depth,
+            idle_retries=scenario.limits.idle_retries,
             strategy=selection,
             observer=observe,
             cancel=cancel,

@@ -65,7 +65,8 @@ def test_validate_json(run) -> None:  # type: ignore[no-untyped-def]
     assert result.exit_code == 2
     reports = json.loads(result.stdout)
     assert [r["valid"] for r in reports] == [True, False]
-    assert reports[0]["summary"]["terminals"] == {"target_retrieved": "success", "object_stored": "failure"}
+    assert reports[0]["summary"]["terminals"] == {"target_retrieved": "success", "object_stored": "failure",
+                                                  "object_buffered": "failure", "object_pushed": "failure"}
     problem = reports[1]["problems"][0]
     assert problem["file"].endswith("negative-cost.yaml") and problem["line"] > 0 and problem["column"] > 0
 

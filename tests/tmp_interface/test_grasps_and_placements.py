@@ -70,3 +70,25 @@ def test_gripper_targets_put_the_object_where_asked() -> None:
         assert math.dist(placed[0], target[0]) < 1e-9
         assert abs(pre[0][2] - grip[0][2] - PRE_PLACE_HEIGHT) < 1e-9
         assert math.dist(compose(invert(grip), grip)[0], (0, 0, 0)) < 1e-9
+
+
+def test_the_default_storage_holds_at_least_forty_objects() -> None:
+    from tmp_idan_cli.world.specs import DEFAULT_STORAGE, DEFAULT_TABLE
+
+    slots = storage_slots(DEFAULT_STORAGE)
+    assert len(slots) >= 40
+    assert all(not DEFAULT_TABLE.contains(x, y, -0.03) for x, y in slots)  # off the table, 3 cm clear
+    # neighbours 5.5 cm apart: two 2 cm cylinders fit side by side
+    assert len(free_slots(DEFAULT_STORAGE, [(slots[0][0], slots[0][1], 0.02)], 0.02)) == len(slots) - 1
+
+
+def test_table_buffers_keep_out_of_the_targets_way() -> None:
+    from tmp_idan_cli.tmp_interface.placements import buffer_spots
+    from tmp_idan_cli.world.specs import DEFAULT_TABLE
+
+    target = (0.70, 0.0)
+    spots = buffer_spots(DEFAULT_TABLE, [(0.70, 0.0, 0.02), (0.70, 0.3, 0.02)], 0.02, target, side=-1.0)
+    assert spots and all(math.dist(s, target) >= 0.15 for s in spots)
+    assert not any(s[0] < 0.72 and abs(s[1]) < 0.08 for s in spots)  # not between the target and the robot
+    assert all(math.dist(s, (0.70, 0.3)) > 0.04 for s in spots)
+    assert spots[0][1] < 0  # the right arm's edge first

@@ -44,11 +44,11 @@ DEFAULT_TABLE = Region(center=(0.625, 0.0), size=(0.35, 0.90), height=-0.10)
 # Objects stand at least this far behind the table's front edge: x 0.50..0.80 is the usable area
 # both arms are known to reach well (docs: /work/shared/notes/baxter-pybullet-ompl.md).
 USABLE_FRONT_MARGIN = 0.05
-# Storage beside the right arm, clear of the table's footprint (x 0.33..0.63, y -0.82..-0.50), as
-# in the paper's experiments: 25 slots, all reachable top-down by the right arm (measured), for
-# the ~30 re-arrangements a 64-object table may need (the paper moved 29).  ``world/specs.py``
-# takes its defaults from here.
-DEFAULT_STORAGE = Region(center=(0.48, -0.66), size=(0.30, 0.32), height=-0.10)
+# Storage beside the right arm, clear of the table's footprint (x 0.275..0.635, y -0.89..-0.47),
+# as in the paper's experiments: 42 slots 5.5 cm apart, all 42 reachable top-down by the right arm
+# (measured: pre-place and place IK, collision-free), for the ~30 re-arrangements a 64-object
+# table may need (the paper moved 29).  ``world/specs.py`` takes its defaults from here.
+DEFAULT_STORAGE = Region(center=(0.455, -0.68), size=(0.36, 0.42), height=-0.10)
 # The goal area for the target: beside the left arm, mirrored (x 0.45..0.65, y 0.48..0.68).
 DEFAULT_GOAL = Region(center=(0.55, 0.58), size=(0.20, 0.20), height=-0.10)
 # Baxter's grippers open 46.2 mm (right) and 57.7 mm (left): an object must be at most this wide

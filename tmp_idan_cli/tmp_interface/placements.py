@@ -9,7 +9,8 @@ from typing import Iterable
 from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec
 from tmp_idan_cli.world.transforms import Pose, Quat, Vec3, compose, invert, quat_mul, yaw_quat
 
-SLOT_PITCH = 0.06  # centre-to-centre spacing of storage slots: a 2 cm cylinder plus finger room
+SLOT_PITCH = 0.055  # centre-to-centre spacing of storage slots: 42 in the default storage
+SLOT_CLEARANCE = 0.004  # between footprints in neighbouring slots (two 3.5 cm boxes fit side by side)
 DROP_CLEARANCE = 0.004  # the object is released this far above the surface
 PRE_PLACE_HEIGHT = 0.18  # descend straight down from above every object top (0.14 m) nearby
 EDGE_MARGIN = 0.03
@@ -23,7 +24,7 @@ def storage_slots(region: RegionSpec) -> list[tuple[float, float]]:
     Back to front because an object held from the side (after a handover) is set down with the
     hand horizontal on the robot's side of it: the slots nearer the robot must still be empty.
     """
-    # The epsilon keeps 0.18 / 0.06 from flooring to 2 in binary floating point.
+    # The epsilon keeps a size that is a whole number of pitches from flooring one short.
     nx = max(1, int((region.size[0] - 2 * EDGE_MARGIN) / SLOT_PITCH + 1e-6) + 1)
     ny = max(1, int((region.size[1] - 2 * EDGE_MARGIN) / SLOT_PITCH + 1e-6) + 1)
     x0 = region.center[0] - (nx - 1) * SLOT_PITCH / 2
@@ -40,7 +41,7 @@ def free_slots(region: RegionSpec, occupied: Iterable[tuple[float, float, float]
     storage fills every other slot before it packs them.
     """
     occ = list(occupied)
-    free = [s for s in storage_slots(region) if all(math.dist(s, (x, y)) > r + radius + 0.01 for x, y, r in occ)]
+    free = [s for s in storage_slots(region) if all(math.dist(s, (x, y)) > r + radius + SLOT_CLEARANCE for x, y, r in occ)]
     crowding = {s: sum(1 for x, y, _ in occ if math.dist(s, (x, y)) < 1.5 * SLOT_PITCH) for s in free}
     return sorted(free, key=lambda s: crowding[s])
 

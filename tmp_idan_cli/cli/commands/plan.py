@@ -32,6 +32,12 @@ def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
             show_default=True,
             help="OMPL geometric planner for every motion query.",
         ),
+        click.option(
+            "--faults",
+            type=FaultsParam(),
+            help="Inject failures, e.g. grasp_miss=0.3,slip=0.05[,seed=7]: probabilities in [0, 1]; "
+            "overrides the scenario's 'faults' key by key.",
+        ),
         click.option("--gui", is_flag=True, help="Open the PyBullet window to watch (default: headless)."),
         click.option("--json", "as_json", is_flag=True, help="Print the report as JSON (events included)."),
         debug_option,
@@ -39,6 +45,31 @@ def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
     for option in reversed(options):
         f = option(f)
     return f
+
+
+class FaultsParam(click.ParamType):
+    """``kind=probability,...`` (kinds: grasp_miss, slip; ``seed=N`` seeds their generator)."""
+
+    name = "KIND=P,..."
+    KINDS = ("grasp_miss", "slip")
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> dict[str, float]:
+        if isinstance(value, dict):
+            return value
+        out: dict[str, float] = {}
+        for item in str(value).split(","):
+            key, eq, raw = item.strip().partition("=")
+            if not eq or key not in (*self.KINDS, "seed"):
+                self.fail(f"{item.strip()!r}: expected KIND=P with KIND one of {', '.join(self.KINDS)} "
+                          "(or seed=N)", param, ctx)
+            try:
+                number = int(raw) if key == "seed" else float(raw)
+            except ValueError:
+                self.fail(f"{key}={raw!r}: not a number", param, ctx)
+            if key != "seed" and not 0.0 <= number <= 1.0:
+                self.fail(f"{key}={raw}: a probability must be in [0, 1]", param, ctx)
+            out[key] = number
+        return out
 
 
 class _Cancel:
