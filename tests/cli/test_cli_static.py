@@ -249,3 +249,23 @@ def test_a_closed_pipe_is_not_a_bug(tmp_path: Path) -> None:
     err = errors.read_bytes()
     assert proc.returncode == 0, err[-2000:]
     assert b"internal error" not in err and b"Traceback" not in err
+
+
+@pytest.mark.parametrize("value, says", [("grasp_miss=1.5", "a probability must be in [0, 1]"),
+                                         ("drop=0.2", "KIND one of grasp_miss, slip"),
+                                         ("slip=often", "not a number")])
+def test_a_bad_faults_option_is_a_usage_error(run, value: str, says: str) -> None:  # type: ignore[no-untyped-def]
+    for command in ("plan", "trace"):
+        result = run(command, "scenarios/clutter-4.yaml", "--faults", value)
+        assert result.exit_code == 2 and says in result.output and "Traceback" not in result.output
+
+
+def test_the_faults_option_overrides_the_scenario_key_by_key() -> None:
+    from tmp_idan_cli.cli.commands.plan import FaultsParam
+    from tmp_idan_cli.planning import PlanOptions, effective_scenario
+    from tmp_idan_cli.schema.scenario_loader import load_scenario
+
+    loaded = load_scenario(str(ROOT / "scenarios" / "clutter-4.yaml"))
+    faults = FaultsParam().convert("grasp_miss=0.3,seed=9", None, None)
+    scenario = effective_scenario(loaded, PlanOptions(faults=faults))
+    assert (scenario.faults.grasp_miss, scenario.faults.slip, scenario.faults.seed) == (0.3, 0.0, 9)

@@ -104,7 +104,14 @@ def _build() -> ClutterDomain:
     place_goal.add_precondition(f["target"](x))
     _release(place_goal, f, a, x, f["in_goal"](x))
 
-    return ClutterDomain(obj, arm, f, (pick, handover, place_storage, place_goal))
+    actions = (pick, handover, place_storage, place_goal)
+    # Every action is a catalogued skill (``<skill>`` or ``<skill>-<destination>``): ``to_task`` maps
+    # plan steps back through the catalogue.  The baseline does not push or buffer (the paper's
+    # PDDL planners only remove objects), so those skills have no action here.
+    from tmp_idan_cli.schema.skill_catalogue import SKILL_CATALOGUE
+
+    assert all(a.name.partition("-")[0] in SKILL_CATALOGUE for a in actions)
+    return ClutterDomain(obj, arm, f, actions)
 
 
 def _release(action: Any, f: dict[str, Any], a: Any, x: Any, result: Any) -> None:

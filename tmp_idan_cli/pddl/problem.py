@@ -14,6 +14,7 @@ from typing import Any, Mapping
 from tmp_idan_cli.pddl.domain import clutter_domain
 from tmp_idan_cli.pddl.relations import BlockingRelations
 from tmp_idan_cli.schema.domain import Arm, Place
+from tmp_idan_cli.schema.skill_catalogue import SKILL_CATALOGUE, Takes
 from tmp_idan_cli.task_planner.protocol import Task
 
 STORING_ARM = Arm.RIGHT  # storage is beside the right arm, as in the paper
@@ -73,18 +74,22 @@ def encode(facts: SceneFacts, name: str = "clutter") -> Any:
 
 
 def to_task(action: Any) -> Task:
-    """A plan step (``ActionInstance``) → the TMP interface's ``Task`` for our own skills."""
+    """A plan step (``ActionInstance``) → the TMP interface's ``Task``, read off the skill catalogue.
+
+    PDDL action names are ``<skill>`` or ``<skill>-<destination>`` (``place-storage``); the
+    catalogue says which parameters are the acting arm, the receiving arm and the object.
+    """
     name = action.action.name
     args = [str(p) for p in action.actual_parameters]
-    if name == "pick":
-        return Task("pick", args[1], Arm(args[0]))
-    if name == "handover":
-        return Task("handover", args[2], Arm(args[0]), Arm(args[1]))
-    if name == "place-storage":
-        return Task("place", args[1], Arm(args[0]), Place.STORAGE)
-    if name == "place-goal":
-        return Task("place", args[1], Arm(args[0]), Place.GOAL)
-    raise ValueError(f"unknown action {name!r}")
+    skill, _, destination = name.partition("-")
+    spec = SKILL_CATALOGUE.get(skill)
+    if spec is None:
+        raise ValueError(f"unknown action {name!r}")
+    if spec.takes is Takes.OTHER_ARM:
+        return Task(skill, args[2], Arm(args[0]), Arm(args[1]))
+    if spec.takes is Takes.PLACE:
+        return Task(skill, args[1], Arm(args[0]), Place(destination))
+    return Task(skill, args[1], Arm(args[0]))
 
 
 def removed_objects(plan_actions: list[Any]) -> list[str]:
