@@ -72,3 +72,16 @@ def test_summaries_and_the_linear_fit() -> None:
     verdicts = {t.name: t.met for t in check_targets(rows)}
     assert verdicts["total TP linear in d"] is True
     assert verdicts["peak memory of a 64-object run"] is True
+
+
+def test_a_faulty_sweep_is_keyed_apart_from_a_clean_one() -> None:
+    from tmp_idan_cli.bench.runs import sweep_runs
+    from tmp_idan_cli.bench.store import row_key
+
+    clean = sweep_runs([4], 2, 0, ["paper"], pddl=False)
+    faulty = sweep_runs([4], 2, 0, ["paper"], pddl=False, faults={"slip": 0.05, "grasp_miss": 0.3})
+    assert [s.seed for s in clean] == [s.seed for s in faulty]  # the same scenarios
+    assert {s.key for s in clean}.isdisjoint({s.key for s in faulty})
+    assert faulty[0].key[-1] == "grasp_miss=0.3,slip=0.05"
+    old_row = {"objects": 4, "run": 0, "seed": clean[0].seed, "selection": "paper"}  # before --faults
+    assert row_key(old_row) == clean[0].key

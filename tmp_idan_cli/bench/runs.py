@@ -34,11 +34,17 @@ class RunSpec:
     pddl: bool = False  # also run the PDDL baseline on this scenario
     pddl_depth: int = 1
     scenarios_dir: str = str(SCENARIOS_DIR)
+    faults: tuple[tuple[str, float], ...] = ()  # --faults, sorted (kind, probability) pairs
 
     @property
-    def key(self) -> tuple[int, int, int, str]:
+    def key(self) -> tuple[int, int, int, str, str]:
         """Rows with the same key are the same run: a resumed sweep skips them."""
-        return (self.objects, self.run, self.seed, self.selection)
+        return (self.objects, self.run, self.seed, self.selection, faults_label(dict(self.faults)))
+
+
+def faults_label(faults: dict[str, float]) -> str:
+    """``grasp_miss=0.3,slip=0.05`` (sorted; empty without faults): part of a row's key."""
+    return ",".join(f"{k}={v:g}" for k, v in sorted(faults.items()))
 
 
 def run_seed(base_seed: int, objects: int, run: int) -> int:
@@ -47,10 +53,11 @@ def run_seed(base_seed: int, objects: int, run: int) -> int:
 
 
 def sweep_runs(objects: Sequence[int], runs: int, base_seed: int, selections: Sequence[str],
-               pddl: bool = True, pddl_depth: int = 1) -> list[RunSpec]:
+               pddl: bool = True, pddl_depth: int = 1, faults: dict[str, float] | None = None) -> list[RunSpec]:
     """All runs of a sweep; the PDDL baseline runs once per scenario, with the first selection."""
+    injected = tuple(sorted((faults or {}).items()))
     return [
-        RunSpec(n, r, run_seed(base_seed, n, r), sel, pddl=pddl and i == 0, pddl_depth=pddl_depth)
+        RunSpec(n, r, run_seed(base_seed, n, r), sel, pddl=pddl and i == 0, pddl_depth=pddl_depth, faults=injected)
         for n in objects for r in range(runs) for i, sel in enumerate(selections)
     ]
 

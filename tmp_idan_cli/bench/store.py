@@ -35,8 +35,9 @@ CSV_COLUMNS: tuple[str, ...] = (
 TIMING_SUFFIXES = ("_s", "_ms", "_mb")
 
 
-def row_key(row: dict[str, Any]) -> tuple[int, int, int, str]:
-    return (int(row["objects"]), int(row["run"]), int(row["seed"]), str(row["selection"]))
+def row_key(row: dict[str, Any]) -> tuple[int, int, int, str, str]:
+    # rows written before --faults existed have no "faults": they ran without any
+    return (int(row["objects"]), int(row["run"]), int(row["seed"]), str(row["selection"]), str(row.get("faults", "")))
 
 
 def without_timings(value: Any) -> Any:
@@ -62,7 +63,7 @@ class RowStore:
                 if row.get("status") != "error":
                     self.rows[row_key(row)] = row
 
-    def has(self, key: tuple[int, int, int, str]) -> bool:
+    def has(self, key: tuple[int, int, int, str, str]) -> bool:
         return key in self.rows
 
     def add(self, row: dict[str, Any]) -> None:

@@ -13,7 +13,7 @@ from typing import Any, Callable, Protocol, Sequence
 
 from tmp_idan_cli.bench.executors import EXECUTORS
 from tmp_idan_cli.bench.runs import RunSpec, sweep_runs
-from tmp_idan_cli.bench.store import RowStore
+from tmp_idan_cli.bench.store import RowStore, row_key
 
 
 class SweepProgress(Protocol):
@@ -34,6 +34,7 @@ class SweepOptions:
     workers: int = 1
     executor: str = "process"
     scheduler: str | None = None
+    faults: dict[str, float] | None = None  # --faults: injected failures in every run
 
 
 @dataclass
@@ -48,7 +49,7 @@ class SweepResult:
 def plan_sweep(options: SweepOptions, store: RowStore) -> tuple[list[RunSpec], int]:
     """The runs still to do and how many were already done."""
     specs = sweep_runs(options.objects, options.runs, options.seed, options.selections,
-                       options.pddl, options.pddl_depth)
+                       options.pddl, options.pddl_depth, options.faults)
     todo = [s for s in specs if not store.has(s.key)]
     return todo, len(specs) - len(todo)
 
@@ -75,5 +76,6 @@ def run_sweep(options: SweepOptions, progress: SweepProgress | None = None,
 
 def selected_rows(rows: list[dict[str, Any]], options: SweepOptions) -> list[dict[str, Any]]:
     """The rows of this sweep's runs (the output directory may hold other sweeps' rows too)."""
-    keys = {s.key for s in sweep_runs(options.objects, options.runs, options.seed, options.selections)}
-    return [r for r in rows if (r["objects"], r["run"], r["seed"], r["selection"]) in keys]
+    keys = {s.key for s in sweep_runs(options.objects, options.runs, options.seed, options.selections,
+                                      faults=options.faults)}
+    return [r for r in rows if row_key(r) in keys]

@@ -15,7 +15,7 @@ import time
 import traceback
 from typing import Any
 
-from tmp_idan_cli.bench.runs import RunSpec, load_run_scenario
+from tmp_idan_cli.bench.runs import RunSpec, faults_label, load_run_scenario
 from tmp_idan_cli.bench.timeline import Timeline, geometry_timed, median_ms
 
 
@@ -28,7 +28,8 @@ def peak_rss_mb() -> float:
 def execute_run(spec: RunSpec) -> dict[str, Any]:
     """One row of the sweep; a run that raises becomes a row with ``status: error`` and the reason."""
     started = time.perf_counter()
-    row: dict[str, Any] = {"objects": spec.objects, "run": spec.run, "seed": spec.seed, "selection": spec.selection}
+    row: dict[str, Any] = {"objects": spec.objects, "run": spec.run, "seed": spec.seed, "selection": spec.selection,
+                           "faults": faults_label(dict(spec.faults))}
     try:
         row.update(_our_run(spec))
         row["peak_rss_mb"] = peak_rss_mb()
@@ -53,7 +54,8 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
     loaded = load_run_scenario(spec)
     timeline = Timeline()
     with geometry_timed(timeline):
-        report = plan_scenario(loaded, PlanOptions(selection=spec.selection), observer=timeline)
+        options = PlanOptions(selection=spec.selection, faults=dict(spec.faults) or None)
+        report = plan_scenario(loaded, options, observer=timeline)
     r, c = report.result, report.result.counts
     graphs = timeline.per_graph()
     search = [g.search_s for g in graphs]
@@ -67,6 +69,9 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
         "d": d,
         "objects_rearranged": len(report.rearranged),
         "rearranged": report.rearranged,
+        "objects_pushed": len(r.pushed),
+        "faults_injected": dict(r.faults_injected),
+        "left_in_hand": list(final.held) if final else [],
         "target_in_goal": bool(final and final.target_in_goal),
         # The engine's own clock (PlanResult.task_planning_s), and the same time summed from the
         # event gaps per graph (timeline.py) with the geometric queries taken out: the two agree

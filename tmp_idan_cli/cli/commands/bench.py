@@ -7,6 +7,7 @@ from typing import Any
 
 import click
 
+from tmp_idan_cli.cli.commands.plan import FaultsParam
 from tmp_idan_cli.cli.error_boundary import debug_option
 from tmp_idan_cli.cli.output import console
 
@@ -71,9 +72,11 @@ class _Progress:
 @click.option("--executor", type=click.Choice(["process", "dask"]), default="process", show_default=True,
               help="Local worker processes, or a Dask distributed cluster.")
 @click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address (default: a LocalCluster).")
+@click.option("--faults", type=FaultsParam(), help="Inject failures in every run, e.g. grasp_miss=0.3,slip=0.05.")
 @debug_option
 def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], out_dir: Path, pddl: bool,
-          pddl_depth: int, workers: int, executor: str, scheduler: str | None) -> None:
+          pddl_depth: int, workers: int, executor: str, scheduler: str | None,
+          faults: dict[str, float] | None) -> None:
     """Sweep object counts × runs and report the paper's Tables I and II and Fig. 3.
 
     Each run retrieves a target from generated clutter (the shipped scenarios/clutter-N.yaml
@@ -97,7 +100,8 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
 
     if scheduler is not None and executor != "dask":
         raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
-    options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler)
+    options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler,
+                           faults)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     try:
         with Progress(*columns, console=progress_console()) as live:
