@@ -1,0 +1,50 @@
+"""End to end on the real Baxter: a run that starts with a full hand, and a run with injected grasp misses.
+
+Both read the final scene back from the simulator (``planning.final_scene``): the target in the
+goal area, nothing left in a hand.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from tmp_idan_cli.planning import PlanOptions, final_scene, plan_scenario
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.domain_loader import load_domain
+from tmp_idan_cli.schema.scenario_loader import load_scenario
+from tmp_idan_cli.task_planner import events as ev
+from tmp_idan_cli.task_planner.loop import run_plan
+from tmp_idan_cli.task_planner.protocol import Task
+from tmp_idan_cli.tmp_interface.interface import TmpInterface
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_a_run_that_starts_with_an_object_in_hand_resumes_from_it() -> None:
+    loaded = load_scenario(str(ROOT / "scenarios" / "target-free.yaml"))
+    others = [o.id for o in loaded.scenario.objects if o.id != loaded.scenario.target]
+    with TmpInterface(loaded.scenario) as tmpi:
+        # as if a skill had failed part-way: the left hand holds the first object it can pick
+        other = next(o for o in others if tmpi.execute(Task("pick", o, Arm.LEFT)).ok)
+        events: list[ev.PlanEvent] = []
+        result = run_plan(load_domain(str(ROOT / "domains" / "baxter-clutter.yaml")).domain, tmpi.knowledge, tmpi,
+                          depth_limit=6, observer=events.append)
+        scene = final_scene(tmpi.perception, loaded.scenario.target)
+    chosen = [(e.candidate.hyper_arc, e.candidate.object_id) for e in events if isinstance(e, ev.StateChosen)]
+    assert chosen[0] == ("resume_object_left", other)  # the next graph starts from what the hand holds
+    assert result.solved, result.message
+    assert scene.target_in_goal and scene.held == ()
+    assert other not in scene.on_table  # it went on to storage (or a buffer off the target's way)
+
+
+def test_injected_grasp_misses_grow_graphs_and_leave_no_hand_full() -> None:
+    loaded = load_scenario(str(ROOT / "scenarios" / "target-free.yaml"))
+    report = plan_scenario(loaded, PlanOptions(faults={"grasp_miss": 0.5, "seed": 1}))
+    r = report.result
+    assert r.solved, r.message
+    misses = r.faults_injected.get("grasp_miss", 0)
+    assert misses >= 1 and r.depth == misses + 1  # each miss grows one graph on the same configuration
+    assert sum(isinstance(e, ev.FaultInjected) for e in report.events) == misses
+    assert report.final_scene is not None and report.final_scene.target_in_goal and report.final_scene.held == ()
+    again = plan_scenario(loaded, PlanOptions(faults={"grasp_miss": 0.5, "seed": 1}))
+    assert again.result.faults_injected == r.faults_injected and again.result.depth == r.depth
