@@ -48,3 +48,17 @@ def test_injected_grasp_misses_grow_graphs_and_leave_no_hand_full() -> None:
     assert report.final_scene is not None and report.final_scene.target_in_goal and report.final_scene.held == ()
     again = plan_scenario(loaded, PlanOptions(faults={"grasp_miss": 0.5, "seed": 1}))
     assert again.result.faults_injected == r.faults_injected and again.result.depth == r.depth
+
+
+def test_a_target_boxed_in_by_unpickable_boxes_is_freed_by_pushes() -> None:
+    loaded = load_scenario(str(ROOT / "scenarios" / "boxed-target.yaml"))
+    start = {o.id: o.position for o in loaded.scenario.objects}
+    report = plan_scenario(loaded, PlanOptions())
+    r, scene = report.result, report.final_scene
+    assert r.solved, r.message
+    assert r.pushed == ("front", "back") and r.depth == 3  # nothing could be picked, two pushes
+    assert [n for n, g in enumerate(r.network.graphs) if g.terminal == "object_pushed"] == [0, 1]
+    assert scene is not None and scene.target_in_goal and scene.held == () and scene.fallen == ()
+    for oid in r.pushed:  # read from the simulator: moved a few centimetres, still standing on the table
+        x, y, _ = scene.positions[oid]
+        assert oid in scene.on_table and ((x - start[oid][0]) ** 2 + (y - start[oid][1]) ** 2) ** 0.5 >= 0.03

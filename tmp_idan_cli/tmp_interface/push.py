@@ -18,17 +18,22 @@ from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge
 from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
+from tmp_idan_cli.world.specs import ObjectSpec
 from tmp_idan_cli.world.transforms import Pose, quat_from_axes
 
-PUSH_DISTANCE = 0.05  # how far the object should travel: enough to open a finger's gap
+PUSH_DISTANCE = 0.06  # how far the object should travel: out of a finger's way (a 6 cm box's length)
 CONTACT_GAP = 0.005  # the closed paddles start this far from the object's surface
-# The closed hand's reach along the push from the gripper frame (measured on the URDF: left 15.5 mm,
-# right 22.3 mm): the paddles are 44 mm (left) and 22 mm (right) wide across it.
-PUSHER_HALF_DEPTH = 0.023
+# How each closed hand meets the object, measured on the URDF's collision shapes: the left hand
+# closing along the push (its paddles' 44 mm broad faces lead; the fingers reach up to 23 mm ahead
+# of the gripper frame), the right hand closing across it (its paddles' ends lead, 11 mm ahead;
+# closing along the push its fingers would reach 22 mm).
+CLOSES_ALONG_PUSH = {Arm.LEFT: True, Arm.RIGHT: False}
+PUSHER_HALF_DEPTH = {Arm.LEFT: 0.023, Arm.RIGHT: 0.012}
 PUSH_HEIGHT = 0.03  # the gripper frame above the table top: the pads meet the object low, it slides
 HOVER_HEIGHT = 0.18  # above every object top (0.14 m): the hand descends straight down from here
 MIN_TRAVEL = 0.5 * PUSH_DISTANCE  # less than this and the push did not free anything
-CLEARANCE = 0.006  # between the pushed object's footprint at its destination and any other
+CLEARANCE = 0.004  # kept between the pushed object's outline and any other along the push
+SWEEP_STEP = 0.005  # the push's sweep is checked at this spacing
 CORRIDOR_HALF_WIDTH = 0.05  # the strip from the target toward the robot its grasps come through
 HEADINGS = 16  # directions considered, every 22.5 degrees
 MAX_PLANNED = 3  # directions planned before giving up
@@ -42,36 +47,98 @@ class PushPlan:
     stroke: list[Config]
 
 
-def push_directions(obj_xy: tuple[float, float], radius: float, target_xy: tuple[float, float] | None,
-                    others: Iterable[tuple[float, float, float]], table_x: tuple[float, float],
+@dataclass(frozen=True)
+class Footprint:
+    """The pushed object's outline on the table: a circle, or a rectangle at a heading (a box).
+
+    A box sliding along its length passes a neighbour its circumscribed circle would hit, so the
+    sweep is checked against the rectangle itself.
+    """
+
+    radius: float  # the circumscribed circle's (table edges, and the object seen by others)
+    half: tuple[float, float] | None = None  # a box's half sizes along its own x and y
+    yaw: float = 0.0
+
+    def distance(self, center: tuple[float, float], p: tuple[float, float]) -> float:
+        """From ``p`` to the outline placed at ``center`` (0 inside)."""
+        dx, dy = p[0] - center[0], p[1] - center[1]
+        if self.half is None:
+            return max(0.0, math.hypot(dx, dy) - self.radius)
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        u, v = abs(c * dx + s * dy) - self.half[0], abs(-s * dx + c * dy) - self.half[1]
+        return math.hypot(max(u, 0.0), max(v, 0.0))
+
+    def corners(self, center: tuple[float, float]) -> list[tuple[float, float]]:
+        assert self.half is not None
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return [(center[0] + c * a - s * b, center[1] + s * a + c * b)
+                for a in (-self.half[0], self.half[0]) for b in (-self.half[1], self.half[1])]
+
+    def gap(self, center: tuple[float, float], other: Footprint, other_center: tuple[float, float]) -> float:
+        """The distance between this outline at ``center`` and ``other`` at ``other_center`` (0: touching).
+
+        Two separate convex outlines are closest at a corner of one of them, so two rectangles
+        need only each one's corners against the other.
+        """
+        if other.half is None:
+            return max(0.0, self.distance(center, other_center) - other.radius)
+        if self.half is None:
+            return max(0.0, other.distance(other_center, center) - self.radius)
+        return min(min(other.distance(other_center, p) for p in self.corners(center)),
+                   min(self.distance(center, p) for p in other.corners(other_center)))
+
+
+def footprint_of(spec: ObjectSpec, yaw: float) -> Footprint:
+    if spec.shape == "box" and spec.size:
+        return Footprint(spec.footprint_radius, (spec.size[0] / 2, spec.size[1] / 2), yaw)
+    return Footprint(spec.radius)
+
+
+def push_directions(fp: Footprint, obj_xy: tuple[float, float], target_xy: tuple[float, float] | None,
+                    others: Iterable[tuple[Footprint, tuple[float, float]]], table_x: tuple[float, float],
                     table_y: tuple[float, float]) -> list[tuple[float, float]]:
     """Unit directions that leave the object on free table, best first.
 
     Best: the destination farthest from the target's approach corridor and from the target.  A
-    direction is dropped when the destination leaves the table (less its radius), overlaps another
-    object, or when the pusher's start spot (behind the object) is taken.
+    direction is dropped when the destination leaves the table, or when the object's outline,
+    swept along the push, comes closer than ``CLEARANCE`` to another object's outline it was not
+    already closer to.  Where the hand itself fits is left to the planning copy.
     """
     occ = list(others)
     ox, oy = obj_xy
+    steps = max(2, math.ceil(PUSH_DISTANCE / SWEEP_STEP))
     scored = []
     for k in range(HEADINGS):
         a = 2 * math.pi * k / HEADINGS
         d = (math.cos(a), math.sin(a))
         dest = (ox + d[0] * PUSH_DISTANCE, oy + d[1] * PUSH_DISTANCE)
-        if not (table_x[0] + radius + 0.01 <= dest[0] <= table_x[1] - radius - 0.01
-                and table_y[0] + radius + 0.01 <= dest[1] <= table_y[1] - radius - 0.01):
+        m = fp.radius + 0.01
+        if not (table_x[0] + m <= dest[0] <= table_x[1] - m and table_y[0] + m <= dest[1] <= table_y[1] - m):
             continue
-        # Neighbours already closer than CLEARANCE may stay so, but the push must not close in on them.
-        if any(_segment_distance((x, y), obj_xy, dest) < min(r + radius + CLEARANCE, math.dist((x, y), obj_xy)) - 1e-4
-               or math.dist((x, y), dest) < r + radius + CLEARANCE for x, y, r in occ):
+        if not all(_clear_sweep(fp, obj_xy, d, steps, other, at) for other, at in occ):
             continue
-        back = radius + CONTACT_GAP + PUSHER_HALF_DEPTH  # the fingers' centre behind the object
-        start = (ox - d[0] * back, oy - d[1] * back)
-        if any(math.dist(start, (x, y)) < r + PUSHER_HALF_DEPTH for x, y, r in occ):
-            continue  # a quick screen: the planning copy checks the closed hand itself
         scored.append((_away_score(dest, target_xy) - _away_score(obj_xy, target_xy), k, d))
     scored.sort(key=lambda s: (-round(s[0], 6), s[1]))
     return [d for score, _, d in scored if score > 0 or target_xy is None]
+
+
+def _clear_sweep(fp: Footprint, start: tuple[float, float], d: tuple[float, float], steps: int,
+                 other: Footprint, at: tuple[float, float]) -> bool:
+    """Neighbours already closer than CLEARANCE may stay so, but the push must not close in on them."""
+    allowed = min(CLEARANCE, fp.gap(start, other, at)) - 1e-4
+    for i in range(1, steps + 1):
+        t = PUSH_DISTANCE * i / steps
+        if fp.gap((start[0] + d[0] * t, start[1] + d[1] * t), other, at) < allowed:
+            return False
+    return True
+
+
+def _reach_back(fp: Footprint, d: tuple[float, float]) -> float:
+    """How far the outline extends behind its centre against the push direction ``d``."""
+    if fp.half is None:
+        return fp.radius
+    c, s = math.cos(fp.yaw), math.sin(fp.yaw)
+    return abs(c * d[0] + s * d[1]) * fp.half[0] + abs(-s * d[0] + c * d[1]) * fp.half[1]
 
 
 def _away_score(xy: tuple[float, float], target_xy: tuple[float, float] | None) -> float:
@@ -84,16 +151,9 @@ def _away_score(xy: tuple[float, float], target_xy: tuple[float, float] | None) 
     return math.dist(xy, target_xy) + (lateral if in_corridor else CORRIDOR_HALF_WIDTH)
 
 
-def _segment_distance(p: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
-    ax, ay = a
-    dx, dy = b[0] - ax, b[1] - ay
-    t = max(0.0, min(1.0, ((p[0] - ax) * dx + (p[1] - ay) * dy) / (dx * dx + dy * dy)))
-    return math.dist(p, (ax + t * dx, ay + t * dy))
-
-
-def _pusher_pose(xy: tuple[float, float], z: float, direction: tuple[float, float]) -> Pose:
-    """Gripper pointing down, closing along the push: the leading paddle's broad face meets the object."""
-    fy = (direction[0], direction[1], 0.0)
+def _pusher_pose(xy: tuple[float, float], z: float, direction: tuple[float, float], arm: Arm) -> Pose:
+    """Gripper pointing down, its fingers closing along the push or across it (``CLOSES_ALONG_PUSH``)."""
+    fy = (direction[0], direction[1], 0.0) if CLOSES_ALONG_PUSH[arm] else (-direction[1], direction[0], 0.0)
     fz = (0.0, 0.0, -1.0)
     fx = (fy[1] * fz[2] - fy[2] * fz[1], fy[2] * fz[0] - fy[0] * fz[2], fy[0] * fz[1] - fy[1] * fz[0])
     return (xy[0], xy[1], z), quat_from_axes(fx, fy, fz)
@@ -102,8 +162,8 @@ def _pusher_pose(xy: tuple[float, float], z: float, direction: tuple[float, floa
 def _push_plans(tk: MotionToolkit, arm: Arm, oid: str) -> list[PushPlan]:
     scene = tk.sim.scene
     o = tk.kb.obj(oid)
-    radius = o.spec.footprint_radius
-    others = [(s.position[0], s.position[1], s.spec.footprint_radius) for s in tk.kb.observation.objects.values()
+    fp = footprint_of(o.spec, o.yaw)
+    others = [(footprint_of(s.spec, s.yaw), (s.position[0], s.position[1])) for s in tk.kb.observation.objects.values()
               if s.id != oid and s.location is Location.TABLE]
     target = tk.kb.obj(scene.target)
     target_xy = (target.position[0], target.position[1]) if target.location is Location.TABLE and oid != scene.target else None
@@ -113,13 +173,14 @@ def _push_plans(tk: MotionToolkit, arm: Arm, oid: str) -> list[PushPlan]:
     start_q = tk.kb.arm_joints(arm)
     z_push = table.height + PUSH_HEIGHT
     plans = []
-    for d in push_directions((o.position[0], o.position[1]), radius, target_xy, others, xs, ys):
-        back = radius + CONTACT_GAP + PUSHER_HALF_DEPTH
+    for d in push_directions(fp, (o.position[0], o.position[1]), target_xy, others, xs, ys):
+        # the hand starts behind the outline: for a box, where its far side meets the push line
+        back = _reach_back(fp, d) + CONTACT_GAP + PUSHER_HALF_DEPTH[arm]
         start_xy = (o.position[0] - d[0] * back, o.position[1] - d[1] * back)
         end_xy = (start_xy[0] + d[0] * (CONTACT_GAP + PUSH_DISTANCE), start_xy[1] + d[1] * (CONTACT_GAP + PUSH_DISTANCE))
-        hover = _pusher_pose(start_xy, table.height + HOVER_HEIGHT, d)
-        low = _pusher_pose(start_xy, z_push, d)
-        end = _pusher_pose(end_xy, z_push, d)
+        hover = _pusher_pose(start_xy, table.height + HOVER_HEIGHT, d, arm)
+        low = _pusher_pose(start_xy, z_push, d, arm)
+        end = _pusher_pose(end_xy, z_push, d, arm)
         q_hover = tk.ik(arm, hover, start_q)
         if q_hover is None or not tk.valid(arm, q_hover):
             continue
