@@ -37,6 +37,7 @@ SWEEP_STEP = 0.005  # the push's sweep is checked at this spacing
 CORRIDOR_HALF_WIDTH = 0.05  # the strip from the target toward the robot its grasps come through
 HEADINGS = 16  # directions considered, every 22.5 degrees
 MAX_PLANNED = 3  # directions planned before giving up
+CLOSED_FINGERS = (0.0, 0.0)  # both finger joints at zero: the simulator's closed gripper
 
 
 @dataclass(frozen=True)
@@ -205,22 +206,22 @@ def push(tk: MotionToolkit, task: Task) -> Acknowledgement:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {arm.value} arm already holds {tk.kb.held_by(arm)}")
     if tk.kb.location(oid) is not Location.TABLE:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} is {tk.kb.location(oid).value}, not on the table")
-    # The planning copy takes the fingers from the simulator: closed, they are what sweeps the table.
-    tk.timed(ep, lambda: sim.close_gripper(arm))
-    tk.refresh()
-    plans = _push_plans(tk, arm, oid)
+    path, chosen = None, None
+    with tk.world.saved():
+        tk.world.set_fingers(arm, CLOSED_FINGERS)  # the closed hand is what sweeps the table
+        plans = _push_plans(tk, arm, oid)
+        start = tk.kb.arm_joints(arm)
+        for pp in plans:
+            path = tk.plan(ep, arm, start, pp.q_hover, f"above the push of {oid}")
+            if path is not None:
+                chosen = pp
+                break
     if not plans:
-        tk.timed(ep, lambda: sim.open_gripper(arm))
-        tk.refresh()
         return acknowledge(AckStatus.NO_IK, task, ep, f"no clear push of {oid} for the {arm.value} arm")
-    start = tk.kb.arm_joints(arm)
-    for pp in plans:
-        path = tk.plan(ep, arm, start, pp.q_hover, f"above the push of {oid}")
-        if path is not None:
-            return _execute(tk, ep, task, pp, path)
-    tk.timed(ep, lambda: sim.open_gripper(arm))
-    tk.refresh()
-    return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path to a push of {oid}")
+    if chosen is None:
+        return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path to a push of {oid}")
+    tk.timed(ep, lambda: sim.close_gripper(arm))
+    return _execute(tk, ep, task, chosen, path)
 
 
 def _execute(tk: MotionToolkit, ep: Episode, task: Task, pp: PushPlan, path) -> Acknowledgement:  # type: ignore[no-untyped-def]
