@@ -92,3 +92,20 @@ def test_table_buffers_keep_out_of_the_targets_way() -> None:
     assert not any(s[0] < 0.72 and abs(s[1]) < 0.08 for s in spots)  # not between the target and the robot
     assert all(math.dist(s, (0.70, 0.3)) > 0.04 for s in spots)
     assert spots[0][1] < 0  # the right arm's edge first
+
+
+def test_a_motion_query_that_failed_before_gets_a_doubled_budget() -> None:
+    from types import SimpleNamespace
+
+    from tmp_idan_cli.tmp_interface.motions import MAX_BUDGET_DOUBLINGS, MotionToolkit
+    from tmp_idan_cli.world.specs import Limits, SceneSpec
+
+    sim = SimpleNamespace(scene=SceneSpec(objects=(), target="t"))
+    tk = MotionToolkit(None, sim, None, planner="RRTConnect", limits=Limits(motion_time_s=0.5, motion_checks=1000),  # type: ignore[arg-type]
+                       seed=0)
+    assert tk.budget(Arm.LEFT, "pre-grasp a") == (0.5, 1000)
+    tk.failed[(Arm.LEFT, "pre-grasp a")] = 2
+    assert tk.budget(Arm.LEFT, "pre-grasp a") == (2.0, 4000)
+    assert tk.budget(Arm.RIGHT, "pre-grasp a") == (0.5, 1000)  # another query keeps its own budget
+    tk.failed[(Arm.LEFT, "pre-grasp a")] = 99
+    assert tk.budget(Arm.LEFT, "pre-grasp a")[1] == 1000 * 2**MAX_BUDGET_DOUBLINGS
