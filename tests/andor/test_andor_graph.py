@@ -15,7 +15,7 @@ def test_indices_follow_declaration_order_and_virtual_node_comes_last() -> None:
     graph = AndOrGraph.from_domain(clutter_domain())
     assert graph.node_ids[:2] == ("target_held_left", "target_held_right")
     assert graph.virtual == graph.n_nodes - 1 and graph.node_ids[-1] == "init"
-    assert [a.id for a in graph.arcs][:2] == ["pick_target_left", "pick_target_right"]
+    assert [a.id for a in graph.arcs][:2] == ["resume_target_left", "resume_target_right"]
     assert [a.index for a in graph.arcs] == list(range(len(graph.arcs)))
     # The goal defaults to the success terminal.
     assert graph.goal is not None and graph.node_ids[graph.goal] == "target_retrieved"
