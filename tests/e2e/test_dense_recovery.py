@@ -6,7 +6,12 @@ goal area, nothing left in a hand.
 
 from __future__ import annotations
 
+import json
+import os
+from functools import lru_cache
 from pathlib import Path
+
+from test_trace_goldens import GOLDENS, normalised
 
 from tmp_idan_cli.planning import PlanOptions, final_scene, plan_scenario
 from tmp_idan_cli.schema.domain import Arm
@@ -16,6 +21,7 @@ from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.task_planner.loop import run_plan
 from tmp_idan_cli.task_planner.protocol import Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
+from tmp_idan_cli.trace.report import RunReport
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -50,10 +56,14 @@ def test_injected_grasp_misses_grow_graphs_and_leave_no_hand_full() -> None:
     assert again.result.faults_injected == r.faults_injected and again.result.depth == r.depth
 
 
-def test_a_target_boxed_in_by_unpickable_boxes_is_freed_by_pushes() -> None:
+@lru_cache(maxsize=None)
+def _boxed() -> tuple[RunReport, dict[str, tuple[float, float]]]:
     loaded = load_scenario(str(ROOT / "scenarios" / "boxed-target.yaml"))
-    start = {o.id: o.position for o in loaded.scenario.objects}
-    report = plan_scenario(loaded, PlanOptions())
+    return plan_scenario(loaded, PlanOptions()), {o.id: o.position for o in loaded.scenario.objects}
+
+
+def test_a_target_boxed_in_by_unpickable_boxes_is_freed_by_pushes() -> None:
+    report, start = _boxed()
     r, scene = report.result, report.final_scene
     assert r.solved, r.message
     assert r.pushed == ("front", "back") and r.depth == 3  # nothing could be picked, two pushes
@@ -62,3 +72,14 @@ def test_a_target_boxed_in_by_unpickable_boxes_is_freed_by_pushes() -> None:
     for oid in r.pushed:  # read from the simulator: moved a few centimetres, still standing on the table
         x, y, _ = scene.positions[oid]
         assert oid in scene.on_table and ((x - start[oid][0]) ** 2 + (y - start[oid][1]) ** 2) ** 0.5 >= 0.03
+
+
+def test_the_boxed_target_trace_matches_its_golden() -> None:
+    # The dense case's golden: two pushes, then the target (rewrite with TMP_IDAN_UPDATE_GOLDENS=1).
+    report, _ = _boxed()
+    actual = normalised({k: v for k, v in report.to_json().items() if k != "scenario"})
+    golden = GOLDENS / "boxed-target.json"
+    if os.environ.get("TMP_IDAN_UPDATE_GOLDENS") == "1":
+        golden.write_text(json.dumps(actual, indent=1) + "\n", encoding="utf-8")
+    assert golden.exists(), "no golden for boxed-target: run with TMP_IDAN_UPDATE_GOLDENS=1"
+    assert actual == json.loads(golden.read_text(encoding="utf-8"))
