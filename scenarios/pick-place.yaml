@@ -6,10 +6,12 @@
 # (x forward, y left, z up, metres); objects stand on the table top.  Optional keys and defaults:
 #   seed: 0                      planner seed (OMPL's RNG), so runs reproduce
 #   table: {center: [0.625, 0.0], size: [0.35, 0.90], height: -0.10}    top surface z = height
-#   storage: {center: [0.48, -0.66], size: [0.30, 0.32], height: -0.10} beside the right arm
+#   storage: {center: [0.455, -0.68], size: [0.36, 0.42], height: -0.10} beside the right arm (42 slots)
 #   goal:    {center: [0.55, 0.58],  size: [0.20, 0.20], height: -0.10} beside the left arm
-#   limits: {depth: 100, motion_time_s: 1.0, motion_checks: null, execution_retries: 0}
-#            (motion_checks null: derived from motion_time_s by the motion planner)
+#   limits: {depth: 100, motion_time_s: 1.0, motion_checks: null, execution_retries: 0, idle_retries: null}
+#            (motion_checks null: derived from motion_time_s by the motion planner; idle_retries
+#            null: graphs on a configuration with no feasible state are retried until depth)
+#   faults: {grasp_miss: 0.0, slip: 0.0, seed: null}   injected failures (seed null: the scenario's)
 #   selection: paper             or blockers (move the objects blocking the target first)
 # Objects: a cylinder has radius and height, a box size [sx, sy, sz]; yaw (radians, default 0),
 # color (a name or [r, g, b]) and mass (kg, default 0.2) are optional.  Every object must fit
