@@ -80,7 +80,8 @@ class PlanResult:
     @property
     def rearranged(self) -> tuple[MovedObject, ...]:
         """The re-arrangements the clutter required: objects other than the target whose graph
-        ended at a failure terminal (the object reached storage), each once.
+        ended at a failure terminal (the object reached storage, a table buffer, or was pushed
+        aside), each once.
 
         ``moved`` is the full log; it also holds objects that were picked and then put back when a
         later task of their graph failed, which re-arranged nothing.
