@@ -45,14 +45,14 @@ def test_a_run_that_starts_with_an_object_in_hand_resumes_from_it() -> None:
 
 def test_injected_grasp_misses_grow_graphs_and_leave_no_hand_full() -> None:
     loaded = load_scenario(str(ROOT / "scenarios" / "target-free.yaml"))
-    report = plan_scenario(loaded, PlanOptions(faults={"grasp_miss": 0.5, "seed": 1}))
+    report = plan_scenario(loaded, PlanOptions(faults={"grasp_miss": 0.5, "seed": 3}))
     r = report.result
     assert r.solved, r.message
     misses = r.faults_injected.get("grasp_miss", 0)
     assert misses >= 1 and r.depth == misses + 1  # each miss grows one graph on the same configuration
     assert sum(isinstance(e, ev.FaultInjected) for e in report.events) == misses
     assert report.final_scene is not None and report.final_scene.target_in_goal and report.final_scene.held == ()
-    again = plan_scenario(loaded, PlanOptions(faults={"grasp_miss": 0.5, "seed": 1}))
+    again = plan_scenario(loaded, PlanOptions(faults={"grasp_miss": 0.5, "seed": 3}))
     assert again.result.faults_injected == r.faults_injected and again.result.depth == r.depth
 
 

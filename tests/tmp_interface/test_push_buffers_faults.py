@@ -83,3 +83,15 @@ def test_faults_are_drawn_from_their_own_seed() -> None:
     assert draws[0] == draws[1] and draws[0] != draws[2]
     assert 5 <= sum(draws[0]) <= 25
     assert not any(FaultInjector(FaultSpec(seed=7)).strikes("slip") for _ in range(50))
+
+
+def test_adding_slips_leaves_the_grasp_miss_draws_as_they_were() -> None:
+    from tmp_idan_cli.tmp_interface.faults import FaultInjector
+
+    alone, mixed = FaultInjector(FaultSpec(grasp_miss=0.3, seed=7)), FaultInjector(FaultSpec(grasp_miss=0.3, slip=0.5, seed=7))
+    misses_alone = [alone.strikes("grasp_miss") for _ in range(30)]
+    misses_mixed = []
+    for _ in range(30):
+        misses_mixed.append(mixed.strikes("grasp_miss"))
+        mixed.strikes("slip")
+    assert misses_alone == misses_mixed

@@ -18,10 +18,11 @@ FAULT_KINDS = ("grasp_miss", "slip")
 class FaultInjector:
     def __init__(self, spec: FaultSpec):
         self.spec = spec
-        self._rng = random.Random(spec.seed)
+        # One generator per kind (string seeds hash deterministically): adding slips to a run
+        # leaves its grasp misses' draws as they were.
+        self._rngs = {kind: random.Random(f"{spec.seed}:{kind}") for kind in FAULT_KINDS}
 
     def strikes(self, kind: str) -> bool:
-        """Whether a fault of ``kind`` strikes now; nothing is drawn when its probability is zero,
-        so adding one kind of fault leaves the other kind's draws as they were."""
+        """Whether a fault of ``kind`` strikes now (nothing is drawn when its probability is zero)."""
         p = getattr(self.spec, kind)
-        return p > 0 and self._rng.random() < p
+        return p > 0 and self._rngs[kind].random() < p
