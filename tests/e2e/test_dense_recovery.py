@@ -83,3 +83,30 @@ def test_the_boxed_target_trace_matches_its_golden() -> None:
         golden.write_text(json.dumps(actual, indent=1) + "\n", encoding="utf-8")
     assert golden.exists(), "no golden for boxed-target: run with TMP_IDAN_UPDATE_GOLDENS=1"
     assert actual == json.loads(golden.read_text(encoding="utf-8"))
+
+
+def test_no_room_in_storage_nor_on_the_table_ends_storage_full() -> None:
+    from tmp_idan_cli.task_planner.result import PlanStatus
+    from tmp_idan_cli.world.specs import Limits, ObjectSpec, RegionSpec, SceneSpec
+
+    # A table too small for a buffer 15 cm from the target, beside a one-slot storage already
+    # taken; the domain's target picks made dearer than any other, so b1 is removed first.
+    c = (0.68, 0.05)
+    scene = SceneSpec(objects=(ObjectSpec("red", "cylinder", c, color="red"), ObjectSpec("b1", "cylinder", (0.68, -0.03)),
+                               ObjectSpec("s1", "cylinder", (0.50, -0.62))),
+                      target="red", table=RegionSpec(c, (0.24, 0.24), -0.10),
+                      storage=RegionSpec((0.50, -0.62), (0.05, 0.05), -0.10),
+                      limits=Limits(depth=4, motion_checks=8000), seed=1)
+    domain = load_domain(str(ROOT / "domains" / "baxter-clutter.yaml")).domain
+    arcs = {k: (a.model_copy(update={"cost": 50.0}) if k.startswith("pick_target") else a)
+            for k, a in domain.hyper_arcs.items()}
+    with TmpInterface(scene) as tmpi:
+        events: list[ev.PlanEvent] = []
+        result = run_plan(domain.model_copy(update={"hyper_arcs": arcs}), tmpi.knowledge, tmpi, depth_limit=4,
+                          observer=events.append)
+        final = final_scene(tmpi.perception, "red")
+    no_room = [e.ack.task.to.value for e in events if isinstance(e, ev.Acknowledged)  # type: ignore[union-attr]
+               and e.ack.status.value == "no_room"]
+    assert result.status is PlanStatus.STORAGE_FULL, result.message
+    assert no_room == ["storage", "table"] and result.depth == 1
+    assert final.held == () and final.in_storage == ("s1",) and "b1" in final.on_table  # put back
