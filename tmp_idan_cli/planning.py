@@ -29,6 +29,7 @@ class PlanOptions:
     planner: str | None = None
     gui: bool = False
     perception: str | None = None  # truth | camera: the scenario's perception mode, overridden
+    faults: dict[str, float] | None = None  # --faults: overrides the scenario's faults key by key
 
 
 class RunWatcher(Protocol):
@@ -49,6 +50,11 @@ def effective_scenario(loaded: LoadedScenario, options: PlanOptions) -> Scenario
         updates["limits"] = scenario.limits.model_copy(update={"depth": options.depth_limit})
     if options.perception is not None:
         updates["perception"] = scenario.perception.model_copy(update={"mode": PerceptionMode(options.perception)})
+    if options.faults:
+        merged = {**scenario.faults.model_dump(), **options.faults}
+        if "seed" in merged and merged["seed"] is not None:
+            merged["seed"] = int(merged["seed"])
+        updates["faults"] = type(scenario.faults).model_validate(merged)
     return scenario.model_copy(update=updates) if updates else scenario
 
 
@@ -115,6 +121,7 @@ def plan_scenario(
             tmpi.knowledge,
             tmpi,
             depth_limit=scenario.limits.depth,
+            idle_retries=scenario.limits.idle_retries,
             strategy=selection,
             observer=seen.track,
             cancel=cancel,

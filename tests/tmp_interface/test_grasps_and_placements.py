@@ -130,3 +130,40 @@ def test_a_shorter_backoff_keeps_the_grasp_and_moves_only_the_pre_grasp() -> Non
     short = g.backed_off(0.05)
     assert short.pose == g.pose and short.lift_pose == g.lift_pose
     assert abs(math.dist(short.pre_pose[0], g.pose[0]) - 0.05) < 1e-9
+def test_the_default_storage_holds_at_least_forty_objects() -> None:
+    from tmp_idan_cli.world.specs import DEFAULT_STORAGE, DEFAULT_TABLE
+
+    slots = storage_slots(DEFAULT_STORAGE)
+    assert len(slots) >= 40
+    assert all(not DEFAULT_TABLE.contains(x, y, -0.03) for x, y in slots)  # off the table, 3 cm clear
+    # neighbours 5.5 cm apart: two 2 cm cylinders fit side by side
+    assert len(free_slots(DEFAULT_STORAGE, [(slots[0][0], slots[0][1], 0.02)], 0.02)) == len(slots) - 1
+
+
+def test_table_buffers_keep_out_of_the_targets_way() -> None:
+    from tmp_idan_cli.tmp_interface.placements import buffer_spots
+    from tmp_idan_cli.world.specs import DEFAULT_TABLE
+
+    target = (0.70, 0.0)
+    spots = buffer_spots(DEFAULT_TABLE, [(0.70, 0.0, 0.02), (0.70, 0.3, 0.02)], 0.02, target, side=-1.0)
+    assert spots and all(math.dist(s, target) >= 0.15 for s in spots)
+    assert not any(s[0] < 0.72 and abs(s[1]) < 0.08 for s in spots)  # not between the target and the robot
+    assert all(math.dist(s, (0.70, 0.3)) > 0.04 for s in spots)
+    assert spots[0][1] < 0  # the right arm's edge first
+
+
+def test_a_motion_query_that_failed_before_gets_a_doubled_budget() -> None:
+    from types import SimpleNamespace
+
+    from tmp_idan_cli.tmp_interface.motions import MAX_BUDGET_DOUBLINGS, MotionToolkit
+    from tmp_idan_cli.world.specs import Limits, SceneSpec
+
+    sim = SimpleNamespace(scene=SceneSpec(objects=(), target="t"))
+    tk = MotionToolkit(None, sim, None, planner="RRTConnect", limits=Limits(motion_time_s=0.5, motion_checks=1000),  # type: ignore[arg-type]
+                       seed=0)
+    assert tk.budget(Arm.LEFT, "pre-grasp a") == (0.5, 1000)
+    tk.failed[(Arm.LEFT, "pre-grasp a")] = 2
+    assert tk.budget(Arm.LEFT, "pre-grasp a") == (2.0, 4000)
+    assert tk.budget(Arm.RIGHT, "pre-grasp a") == (0.5, 1000)  # another query keeps its own budget
+    tk.failed[(Arm.LEFT, "pre-grasp a")] = 99
+    assert tk.budget(Arm.LEFT, "pre-grasp a")[1] == 1000 * 2**MAX_BUDGET_DOUBLINGS

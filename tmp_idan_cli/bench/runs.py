@@ -35,11 +35,18 @@ class RunSpec:
     pddl_depth: int = 1
     scenarios_dir: str = str(SCENARIOS_DIR)
     perception: str = "truth"  # truth | camera (the PDDL baseline always runs on truth)
+    faults: tuple[tuple[str, float], ...] = ()  # --faults, sorted (kind, probability) pairs
 
     @property
-    def key(self) -> tuple[int, int, int, str, str]:
+    def key(self) -> tuple[int, int, int, str, str, str]:
         """Rows with the same key are the same run: a resumed sweep skips them."""
-        return (self.objects, self.run, self.seed, self.selection, self.perception)
+        return (self.objects, self.run, self.seed, self.selection, self.perception,
+                faults_label(dict(self.faults)))
+
+
+def faults_label(faults: dict[str, float]) -> str:
+    """``grasp_miss=0.3,slip=0.05`` (sorted; empty without faults): part of a row's key."""
+    return ",".join(f"{k}={v:g}" for k, v in sorted(faults.items()))
 
 
 def run_seed(base_seed: int, objects: int, run: int) -> int:
@@ -48,11 +55,13 @@ def run_seed(base_seed: int, objects: int, run: int) -> int:
 
 
 def sweep_runs(objects: Sequence[int], runs: int, base_seed: int, selections: Sequence[str],
-               pddl: bool = True, pddl_depth: int = 1, perception: str = "truth") -> list[RunSpec]:
+               pddl: bool = True, pddl_depth: int = 1, perception: str = "truth",
+               faults: dict[str, float] | None = None) -> list[RunSpec]:
     """All runs of a sweep; the PDDL baseline runs once per scenario, with the first selection."""
+    injected = tuple(sorted((faults or {}).items()))
     return [
         RunSpec(n, r, run_seed(base_seed, n, r), sel, pddl=pddl and i == 0, pddl_depth=pddl_depth,
-                perception=perception)
+                perception=perception, faults=injected)
         for n in objects for r in range(runs) for i, sel in enumerate(selections)
     ]
 

@@ -37,13 +37,14 @@ CSV_COLUMNS: tuple[str, ...] = (
 TIMING_SUFFIXES = ("_s", "_ms", "_mb")
 
 
-RowKey = tuple[int, int, int, str, str]
+RowKey = tuple[int, int, int, str, str, str]
 
 
 def row_key(row: dict[str, Any]) -> RowKey:
-    # Rows written before the camera existed ran with the truth perception.
+    # Rows written before the camera existed ran with the truth perception; rows written before
+    # --faults existed have no "faults": they ran without any.
     return (int(row["objects"]), int(row["run"]), int(row["seed"]), str(row["selection"]),
-            str(row.get("perception", "truth")))
+            str(row.get("perception", "truth")), str(row.get("faults", "")))
 
 
 def without_timings(value: Any) -> Any:

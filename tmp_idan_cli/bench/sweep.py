@@ -35,6 +35,7 @@ class SweepOptions:
     executor: str = "process"
     scheduler: str | None = None
     perception: str = "truth"
+    faults: dict[str, float] | None = None  # --faults: injected failures in every run
 
 
 @dataclass
@@ -49,7 +50,7 @@ class SweepResult:
 def plan_sweep(options: SweepOptions, store: RowStore) -> tuple[list[RunSpec], int]:
     """The runs still to do and how many were already done."""
     specs = sweep_runs(options.objects, options.runs, options.seed, options.selections,
-                       options.pddl, options.pddl_depth, options.perception)
+                       options.pddl, options.pddl_depth, options.perception, options.faults)
     todo = [s for s in specs if not store.has(s.key)]
     return todo, len(specs) - len(todo)
 
@@ -77,5 +78,5 @@ def run_sweep(options: SweepOptions, progress: SweepProgress | None = None,
 def selected_rows(rows: list[dict[str, Any]], options: SweepOptions) -> list[dict[str, Any]]:
     """The rows of this sweep's runs (the output directory may hold other sweeps' rows too)."""
     keys = {s.key for s in sweep_runs(options.objects, options.runs, options.seed, options.selections,
-                                      perception=options.perception)}
+                                      perception=options.perception, faults=options.faults)}
     return [r for r in rows if row_key(r) in keys]

@@ -56,11 +56,11 @@ DEFAULT_TABLE = Table(center=(0.625, 0.0), size=(0.35, 0.90), height=-0.10)
 # Objects stand at least this far behind the table's front edge: x 0.50..0.80 is the usable area
 # both arms are known to reach well (docs: /work/shared/notes/baxter-pybullet-ompl.md).
 USABLE_FRONT_MARGIN = 0.05
-# Storage beside the right arm, clear of the table's footprint (x 0.33..0.63, y -0.82..-0.50), as
-# in the paper's experiments: 25 slots, all reachable top-down by the right arm (measured), for
-# the ~30 re-arrangements a 64-object table may need (the paper moved 29).  ``world/specs.py``
-# takes its defaults from here.
-DEFAULT_STORAGE = Region(center=(0.48, -0.66), size=(0.30, 0.32), height=-0.10)
+# Storage beside the right arm, clear of the table's footprint (x 0.275..0.635, y -0.89..-0.47),
+# as in the paper's experiments: 42 slots 5.5 cm apart, all 42 reachable top-down by the right arm
+# (measured: pre-place and place IK, collision-free), for the ~30 re-arrangements a 64-object
+# table may need (the paper moved 29).  ``world/specs.py`` takes its defaults from here.
+DEFAULT_STORAGE = Region(center=(0.455, -0.68), size=(0.36, 0.42), height=-0.10)
 # The goal area for the target: beside the left arm, mirrored (x 0.45..0.65, y 0.48..0.68).
 DEFAULT_GOAL = Region(center=(0.55, 0.58), size=(0.20, 0.20), height=-0.10)
 # Baxter's grippers open 46.2 mm (right) and 57.7 mm (left): an object must be at most this wide
@@ -127,6 +127,22 @@ class Limits(_Frozen):
     motion_checks: Annotated[int, Field(strict=True, ge=2)] | None = None
     # re-executions of a failed trajectory before acknowledging execution_failed
     execution_retries: Annotated[int, Field(strict=True, ge=0)] = 0
+    idle_retries: Annotated[int, Field(strict=True, ge=0)] | None = Field(
+        default=None,
+        description="Graphs grown again on a configuration where the last one found no feasible state "
+        "(their motion queries get doubled check budgets); null retries until limits.depth, the "
+        "paper's probabilistic completeness.",
+    )
+
+
+class Faults(_Frozen):
+    """Injected failures, drawn from their own seeded generator so that a run reproduces."""
+
+    grasp_miss: Fraction = Field(default=0.0, description="Probability that a pick's fingers close on nothing.")
+    slip: Fraction = Field(default=0.0, description="Probability that a carried object drops from the hand "
+                           "during a handover or a place.")
+    seed: Annotated[int, Field(strict=True)] | None = Field(
+        default=None, description="Seed of the fault generator; default: the scenario's seed.")
 
 
 class Selection(str, Enum):
@@ -264,6 +280,7 @@ class _ScenarioBase(_Frozen):
         default=(GraspKind.TOP, GraspKind.SIDE), min_length=1,
         description="grasp kinds the hands may use: top and/or side; [side] is the paper's setting "
         "(the authors' system grasps with one horizontal side approach per arm)")
+    faults: Faults = Faults()
     description: str | None = None
     perception: Perception = Field(Perception(), description="truth | camera, or {mode, depth_noise, seed}",
                                    json_schema_extra=_mode_or_settings)

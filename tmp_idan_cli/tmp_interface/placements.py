@@ -1,4 +1,5 @@
-"""TMP interface: where a held object may go: free storage slots on a fixed grid, and the goal pose."""
+"""TMP interface: where a held object may go: free storage slots on a fixed grid, the goal pose, and
+buffer spots on free table away from the target."""
 
 from __future__ import annotations
 
@@ -8,7 +9,8 @@ from typing import Iterable
 from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec
 from tmp_idan_cli.world.transforms import Pose, Quat, Vec3, compose, invert, quat_mul, yaw_quat
 
-SLOT_PITCH = 0.06  # centre-to-centre spacing of storage slots: a 2 cm cylinder plus finger room
+SLOT_PITCH = 0.055  # centre-to-centre spacing of storage slots: 42 in the default storage
+SLOT_CLEARANCE = 0.004  # between footprints in neighbouring slots (two 3.5 cm boxes fit side by side)
 DROP_CLEARANCE = 0.004  # the object is released this far above the surface
 PRE_PLACE_HEIGHT = 0.18  # descend straight down from above every object top (0.14 m) nearby
 EDGE_MARGIN = 0.03
@@ -22,7 +24,7 @@ def storage_slots(region: RegionSpec) -> list[tuple[float, float]]:
     Back to front because an object held from the side (after a handover) is set down with the
     hand horizontal on the robot's side of it: the slots nearer the robot must still be empty.
     """
-    # The epsilon keeps 0.18 / 0.06 from flooring to 2 in binary floating point.
+    # The epsilon keeps a size that is a whole number of pitches from flooring one short.
     nx = max(1, int((region.size[0] - 2 * EDGE_MARGIN) / SLOT_PITCH + 1e-6) + 1)
     ny = max(1, int((region.size[1] - 2 * EDGE_MARGIN) / SLOT_PITCH + 1e-6) + 1)
     x0 = region.center[0] - (nx - 1) * SLOT_PITCH / 2
@@ -39,7 +41,7 @@ def free_slots(region: RegionSpec, occupied: Iterable[tuple[float, float, float]
     storage fills every other slot before it packs them.
     """
     occ = list(occupied)
-    free = [s for s in storage_slots(region) if all(math.dist(s, (x, y)) > r + radius + 0.01 for x, y, r in occ)]
+    free = [s for s in storage_slots(region) if all(math.dist(s, (x, y)) > r + radius + SLOT_CLEARANCE for x, y, r in occ)]
     crowding = {s: sum(1 for x, y, _ in occ if math.dist(s, (x, y)) < 1.5 * SLOT_PITCH) for s in free}
     return sorted(free, key=lambda s: crowding[s])
 
@@ -104,3 +106,32 @@ def table_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float]
     grid = storage_slots(table)
     return free_slots(table, occupied, radius) if not grid else sorted(
         free_slots(table, occupied, radius), key=lambda s: (-side * round(s[1], 4), round(s[0], 4)))
+
+
+BUFFER_PITCH = 0.05  # table buffers: a finer grid than storage, the table is shared with the clutter
+BUFFER_TARGET_DISTANCE = 0.15  # a buffered object stays this far from the target's centre
+CORRIDOR_HALF_WIDTH = 0.08  # the strip from the target toward the robot its grasps come through
+BUFFER_FRONT_MARGIN = 0.05  # as the clutter: no object within 5 cm of the table's front edge
+
+
+def buffer_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float,
+                 target_xy: tuple[float, float], side: float) -> list[tuple[float, float]]:
+    """Free table spots out of the target's way: far from it, out of the strip between it and the
+    robot, the ``side``'s edge (+1 left, -1 right) first, then nearest the robot (easy to reach)."""
+    occ = list(occupied)
+    (x0, x1), (y0, y1) = ((table.center[0] - table.size[0] / 2 + BUFFER_FRONT_MARGIN, table.center[0] + table.size[0] / 2),
+                          (table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2))
+    m = radius + 0.01
+    nx, ny = int((x1 - x0 - 2 * m) / BUFFER_PITCH + 1e-6) + 1, int((y1 - y0 - 2 * m) / BUFFER_PITCH + 1e-6) + 1
+    tx, ty = target_xy
+    spots = []
+    for i in range(max(nx, 0)):
+        for j in range(max(ny, 0)):
+            s = (x0 + m + i * BUFFER_PITCH, y0 + m + j * BUFFER_PITCH)
+            if math.dist(s, target_xy) < BUFFER_TARGET_DISTANCE:
+                continue
+            if s[0] < tx + 0.02 and abs(s[1] - ty) < CORRIDOR_HALF_WIDTH:
+                continue
+            if all(math.dist(s, (x, y)) > r + radius + 0.012 for x, y, r in occ):
+                spots.append(s)
+    return sorted(spots, key=lambda s: (-side * round(s[1], 4), round(s[0], 4)))

@@ -7,7 +7,8 @@ from typing import Any
 from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.task_planner.feasible import Candidate
 
-_ACK_STYLE = {"success": "green", "no_ik": "yellow", "no_motion_plan": "yellow", "execution_failed": "red"}
+_ACK_STYLE = {"success": "green", "no_ik": "yellow", "no_motion_plan": "yellow", "no_room": "yellow",
+              "execution_failed": "red"}
 
 
 def candidate_label(candidate: Candidate) -> str:
@@ -82,6 +83,8 @@ class TraceRenderer:
         size = " × ".join(f"{1000 * v:.0f}" for v in e.size)
         self._print(f"[magenta]seen[/] {e.object_id}: {e.shape} {size} mm at ({x:.3f}, {y:.3f})",
                     1 if e.graph is not None else 0)
+    def _on_FaultInjected(self, e: ev.FaultInjected) -> None:
+        self._print(f"[magenta]fault injected[/] {e.kind.replace('_', ' ')}: {e.task.skill} {e.task.object_id}", 2)
 
     def _on_GraphEnded(self, e: ev.GraphEnded) -> None:
         at = f" at {e.terminal}" if e.terminal else ""

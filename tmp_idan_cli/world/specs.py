@@ -107,6 +107,19 @@ class ShelfBoard:
 
 
 @dataclass(frozen=True)
+class FaultSpec:
+    """Injected failure probabilities (``faults:`` in a scenario); all zero: none."""
+
+    grasp_miss: float = 0.0
+    slip: float = 0.0
+    seed: int = 0
+
+    @property
+    def any(self) -> bool:
+        return self.grasp_miss > 0 or self.slip > 0
+
+
+@dataclass(frozen=True)
 class SceneSpec:
     objects: tuple[ObjectSpec, ...]
     target: str
@@ -117,6 +130,7 @@ class SceneSpec:
     seed: int = 0
     grasps: tuple[str, ...] = GRASP_KINDS  # grasp kinds the hands may use (scenario ``grasps``)
     ceiling: float | None = None  # a shelf board this far above the table top (scenario ``table.ceiling``)
+    faults: FaultSpec = FaultSpec()
 
     @property
     def shelf_board(self) -> ShelfBoard | None:
@@ -186,6 +200,11 @@ def scene_spec(scenario: Any) -> SceneSpec:
     )
     objects = tuple(object_spec(o) for o in (_get(scenario, "objects") or ()))
     ceiling = _get(_get(scenario, "table"), "ceiling")
+    seed = int(_get(scenario, "seed", 0) or 0)
+    f = _get(scenario, "faults")
+    fault_seed = _get(f, "seed")
+    faults = FaultSpec(grasp_miss=float(_get(f, "grasp_miss", 0.0) or 0.0), slip=float(_get(f, "slip", 0.0) or 0.0),
+                       seed=int(fault_seed) if fault_seed is not None else seed)
     return SceneSpec(
         objects=objects,
         target=str(_get(scenario, "target")),
@@ -193,7 +212,8 @@ def scene_spec(scenario: Any) -> SceneSpec:
         storage=_region(_get(scenario, "storage"), DEFAULT_STORAGE),
         goal=_region(_get(scenario, "goal"), DEFAULT_GOAL),
         limits=lim,
-        seed=int(_get(scenario, "seed", 0) or 0),
+        seed=seed,
         grasps=tuple(str(_enum_value(k)) for k in (_get(scenario, "grasps") or GRASP_KINDS)),
         ceiling=float(ceiling) if ceiling is not None else None,
+        faults=faults,
     )
