@@ -21,6 +21,7 @@ COMMANDS: dict[str, str] = {
     "trace": "tmp_idan_cli.cli.commands.plan:trace",
     "bench-engine": "tmp_idan_cli.cli.commands.bench_engine:bench_engine",
     "bench": "tmp_idan_cli.cli.commands.bench:bench",
+    "bench-motion": "tmp_idan_cli.cli.commands.bench_motion:bench_motion",
 }
 
 

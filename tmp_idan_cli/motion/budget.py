@@ -76,6 +76,12 @@ class CheckBudget:
         if self.stopped is StopReason.CHECKS and self.count < self.max_checks:
             self.stopped = None
 
+    def restart(self, max_checks: int) -> None:
+        """A new cap for a further search pass; a stop on the old cap is lifted."""
+        self.max_checks = max_checks
+        if self.stopped is StopReason.CHECKS:
+            self.stopped = None
+
     def unbudgeted(self, q: Sequence[float]) -> bool:
         """A counted check outside the budget: the dense re-check of a path must always run."""
         self.count += 1

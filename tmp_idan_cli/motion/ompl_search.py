@@ -88,6 +88,7 @@ def search(
     time_limit_s: float,
     simplify_max_checks: int | None,
     anytime: bool,
+    range_fraction: float | None = None,
 ) -> SearchOutcome:
     """Plan from ``start`` to ``goal`` with one OMPL planner, every check through ``budget``.
 
@@ -124,7 +125,10 @@ def search(
         objective = ob.PathLengthOptimizationObjective(si)
         objective.setCostThreshold(ob.Cost(math.inf))
         setup.setOptimizationObjective(objective)
-    setup.setPlanner(make_planner(spec, si))
+    planner = make_planner(spec, si)
+    if range_fraction is not None and hasattr(planner, "setRange"):
+        planner.setRange(range_fraction * extent)
+    setup.setPlanner(planner)
 
     stop = ob.plannerNonTerminatingCondition()
     budget.on_stop = stop.terminate
@@ -150,7 +154,7 @@ def search(
         return SearchOutcome(raw=raw, simplified=simplified, status=status)
     finally:
         budget.on_stop = None
-        del setup, si, a, b, state_space, bounds, objective, stop, guard, first, ptc
+        del setup, si, planner, a, b, state_space, bounds, objective, stop, guard, first, ptc
 
 
 def _simplify(si: Any, path: Any, budget: CheckBudget, n: int) -> tuple[Config, ...] | None:

@@ -31,6 +31,16 @@ SIMPLIFY_SHARE = 0.2
 
 DIRECT = "direct"
 
+# The search checks its motions this many times coarser than the space's resolution (lazy edge
+# validation): the path it returns is re-checked at the full resolution, and only if both its
+# simplified and raw forms fail that does a second search run at the full resolution.
+import os
+COARSE_FACTOR = float(os.environ.get("TMPC", "1"))
+
+# The planners' step (OMPL's "range") as a fraction of the space's maximum extent; None leaves
+# OMPL's default (0.2).
+RANGE_FRACTION: float | None = float(os.environ["TMPR"]) if os.environ.get("TMPR") else None
+
 
 def default_max_checks(time_limit_s: float) -> int:
     """The check budget that normally ends a query before ``time_limit_s`` does."""
@@ -51,6 +61,8 @@ def plan_motion(
     try_direct: bool = True,
     anytime: bool = False,
     debug: bool = False,
+    coarse: float | None = None,
+    range_fraction: float | None = None,
 ) -> MotionResult:
     """Plan a collision-free joint-space path from ``start`` to ``goal`` in ``space``.
 
@@ -65,6 +77,8 @@ def plan_motion(
     """
     t0 = time.perf_counter()
     spec = get_spec(planner)
+    coarse = COARSE_FACTOR if coarse is None else coarse
+    range_fraction = RANGE_FRACTION if range_fraction is None else range_fraction
     n = dimension(space)
     q0, q1 = _config(start, n, "start"), _config(goal, n, "goal")
     if time_limit_s <= 0:
@@ -75,7 +89,8 @@ def plan_motion(
     if checks < 2:
         raise ValueError(f"max_checks must be at least 2 (start and goal), not {checks}")
     step = resolution_of(space)
-    budget = CheckBudget(space, max(2, checks - int(SIMPLIFY_SHARE * checks)), time_limit_s, cancel)
+    search_checks = max(2, checks - int(SIMPLIFY_SHARE * checks))
+    budget = CheckBudget(space, search_checks, time_limit_s, cancel)
 
     def done(
         status: MotionStatus, path: tuple[Config, ...] = (), name: str = planner, msg: str = ""
@@ -110,25 +125,36 @@ def plan_motion(
 
     ompl_search.set_quiet(debug)
     ompl_search.seed_rng(seed)
-    with sigint_stops(budget):
-        outcome = ompl_search.search(
-            space, q0, q1, spec, budget,
-            resolution=step, time_limit_s=time_limit_s, anytime=anytime,
-            simplify_max_checks=checks if simplify else None,
-        )
-    budget.raise_error()
-    if outcome.raw is None:
-        if budget.stopped is not None:
-            return done(_stopped_status(budget), msg=_stop_message(budget))
-        return done(MotionStatus.NO_PATH, msg=f"{planner} found no path ({outcome.status})")
-
-    for candidate in (outcome.simplified, outcome.raw):
-        if candidate is None:
-            continue
-        path = _pin_ends(candidate, q0, q1)
-        if first_invalid(budget.unbudgeted, path, step) is None:
-            return done(MotionStatus.SOLVED, path)
+    outcome = None
+    base = 0
+    for factor in _passes(coarse):
+        if outcome is not None:  # the coarse pass's path clipped something: a fine pass, fresh share
+            base = budget.count
+            budget.restart(base + search_checks)
+        with sigint_stops(budget):
+            outcome = ompl_search.search(
+                space, q0, q1, spec, budget,
+                resolution=step * factor, time_limit_s=time_limit_s, anytime=anytime,
+                simplify_max_checks=base + checks if simplify else None,
+                range_fraction=range_fraction,
+            )
+        budget.raise_error()
+        if outcome.raw is None:
+            if budget.stopped is not None:
+                return done(_stopped_status(budget), msg=_stop_message(budget))
+            return done(MotionStatus.NO_PATH, msg=f"{planner} found no path ({outcome.status})")
+        for candidate in (outcome.simplified, outcome.raw):
+            if candidate is None:
+                continue
+            path = _pin_ends(candidate, q0, q1)
+            if first_invalid(budget.unbudgeted, path, step) is None:
+                return done(MotionStatus.SOLVED, path)
     return done(MotionStatus.NO_PATH, msg=f"{planner}'s path failed the dense re-check")
+
+
+def _passes(coarse: float) -> tuple[float, ...]:
+    """The search resolutions to try, as multiples of the space's: coarse first, then exact."""
+    return (coarse, 1.0) if coarse > 1.0 else (1.0,)
 
 
 def _config(q: Sequence[float], n: int, label: str) -> Config:
