@@ -38,7 +38,7 @@ def test_planning_then_exiting_is_silent() -> None:
         results = [plan_motion(arm(), ARM_START, ARM_GOAL, max_checks=40_000, time_limit_s=60.0, planner=p)
                    for p in ("RRTConnect", "PRM", "BITstar")]
         # The budget ends this one:
-        results.append(plan_motion(gap_wall(), (0.1, 0.1), (0.9, 0.3), max_checks=300, time_limit_s=60.0))
+        results.append(plan_motion(gap_wall(), (0.1, 0.1), (0.9, 0.3), max_checks=40, time_limit_s=60.0))
         print([r.status.value for r in results])
         """
     )

@@ -101,11 +101,11 @@ def test_same_seed_same_path_other_seeds_differ() -> None:
 
 
 def test_the_search_budget_is_honoured() -> None:
-    # The narrow 7-D passage is not found in 2,000 checks: the count stops exactly at the cap.
+    # The narrow 7-D passage is not found in 300 checks: the count stops exactly at the cap.
     world = arm_narrow()
-    result = plan(world, ARM_START, ARM_GOAL, max_checks=2_000)
+    result = plan(world, ARM_START, ARM_GOAL, max_checks=300)
     assert result.status is MotionStatus.NO_PATH
-    assert result.validity_checks <= 2_000
+    assert result.validity_checks <= 300
     assert world.checks == result.validity_checks
 
 
@@ -151,11 +151,11 @@ def test_cancel_during_the_search() -> None:
     def cancel() -> bool:
         nonlocal calls
         calls += 1
-        return calls > 500
+        return calls > 100
 
     result = plan(world, ARM_START, ARM_GOAL, max_checks=1_000_000, cancel=cancel)
     assert result.status is MotionStatus.CANCELLED
-    assert result.validity_checks == 500
+    assert result.validity_checks == 100
     assert result.message == "cancelled"
 
 

@@ -79,7 +79,7 @@ class CheckBudget:
     def restart(self, max_checks: int) -> None:
         """A new cap for a further search pass; a stop on the old cap is lifted."""
         self.max_checks = max_checks
-        if self.stopped is StopReason.CHECKS:
+        if self.stopped is StopReason.CHECKS and self.count < self.max_checks:
             self.stopped = None
 
     def unbudgeted(self, q: Sequence[float]) -> bool:

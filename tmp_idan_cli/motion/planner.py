@@ -9,7 +9,7 @@ on one budget of validity checks (reproducible) and a wall-clock bound (a safety
 from __future__ import annotations
 
 import time
-from typing import Callable, Sequence
+from typing import Any, Callable, Sequence
 
 from tmp_idan_cli.motion.budget import CheckBudget, StopReason, sigint_stops
 from tmp_idan_cli.motion.path_check import first_invalid, motion_is_valid, path_length
@@ -31,15 +31,17 @@ SIMPLIFY_SHARE = 0.2
 
 DIRECT = "direct"
 
-# The search checks its motions this many times coarser than the space's resolution (lazy edge
-# validation): the path it returns is re-checked at the full resolution, and only if both its
-# simplified and raw forms fail that does a second search run at the full resolution.
-import os
-COARSE_FACTOR = float(os.environ.get("TMPC", "1"))
+# Lazy edge validation: the search checks its motions this many times coarser than the space's
+# resolution, and the path it returns is then checked at the full resolution, segment by segment;
+# a segment that clips something is re-planned at the full resolution between its (valid) ends.
+# Measured with `tmp-idan bench-motion` (57 blocked queries, RRTConnect): 1 (off) solved 44 with
+# a median of 2,158 checks; 16 solved all 57 with a median of 582 (see README, Motion planning).
+COARSE_FACTOR = 16.0
+REPAIR_DIVISOR = 4  # a clipped segment's re-plan gets this share of the search's checks
 
-# The planners' step (OMPL's "range") as a fraction of the space's maximum extent; None leaves
-# OMPL's default (0.2).
-RANGE_FRACTION: float | None = float(os.environ["TMPR"]) if os.environ.get("TMPR") else None
+# The planners' step (OMPL's "range") as a fraction of the space's maximum extent (12.4 rad for a
+# Baxter arm): 0.04 is half a radian, where OMPL's default 0.2 makes long, rarely valid motions.
+RANGE_FRACTION: float | None = 0.04
 
 
 def default_max_checks(time_limit_s: float) -> int:
@@ -125,36 +127,74 @@ def plan_motion(
 
     ompl_search.set_quiet(debug)
     ompl_search.seed_rng(seed)
-    outcome = None
-    base = 0
-    for factor in _passes(coarse):
-        if outcome is not None:  # the coarse pass's path clipped something: a fine pass, fresh share
-            base = budget.count
-            budget.restart(base + search_checks)
+    def run(a: Config, b: Config, factor: float, share: int, first: bool = False) -> Any:
+        """One search from a to b at ``factor`` times the resolution, on ``share`` more checks.
+
+        The first search counts the checks already made (start, goal, straight line) against its
+        share, as the single search always did: with ``coarse=1`` results stay as they were. No
+        search goes past ``checks`` in all.
+        """
+        if first:
+            budget.restart(search_checks)
+            simplify_cap = checks
+        else:  # later searches (repairs, the fine fallback) live on what is left of the same budget
+            budget.restart(min(budget.count + share, checks))
+            simplify_cap = min(budget.count + share + int(SIMPLIFY_SHARE * checks), checks)
         with sigint_stops(budget):
             outcome = ompl_search.search(
-                space, q0, q1, spec, budget,
+                space, a, b, spec, budget,
                 resolution=step * factor, time_limit_s=time_limit_s, anytime=anytime,
-                simplify_max_checks=base + checks if simplify else None,
+                simplify_max_checks=simplify_cap if simplify else None,
                 range_fraction=range_fraction,
             )
         budget.raise_error()
-        if outcome.raw is None:
-            if budget.stopped is not None:
-                return done(_stopped_status(budget), msg=_stop_message(budget))
-            return done(MotionStatus.NO_PATH, msg=f"{planner} found no path ({outcome.status})")
-        for candidate in (outcome.simplified, outcome.raw):
-            if candidate is None:
+        return outcome
+
+    def dense_valid(candidates: Sequence[tuple[Config, ...] | None], a: Config, b: Config) -> tuple[Config, ...] | None:
+        """The first candidate whose every point at the full resolution is valid (ends pinned)."""
+        for candidate in candidates:
+            if candidate is not None:
+                path = _pin_ends(candidate, a, b)
+                if first_invalid(budget.unbudgeted, path, step) is None:
+                    return path
+        return None
+
+    def repair(path: tuple[Config, ...]) -> tuple[Config, ...] | None:
+        """The coarse path with each segment that clips something re-planned at full resolution.
+
+        Its vertices were checked exactly by the search; a segment is kept when its interior is
+        valid at the full resolution, and replaced by a fine search between its ends otherwise.
+        """
+        out = [path[0]]
+        for a, b in zip(path, path[1:]):
+            if motion_is_valid(budget.unbudgeted, a, b, step):
+                out.append(b)
                 continue
-            path = _pin_ends(candidate, q0, q1)
-            if first_invalid(budget.unbudgeted, path, step) is None:
-                return done(MotionStatus.SOLVED, path)
+            sub = run(a, b, 1.0, max(2, search_checks // REPAIR_DIVISOR))
+            piece = dense_valid((sub.simplified, sub.raw), a, b) if sub.raw is not None else None
+            if piece is None:
+                return None
+            out.extend(piece[1:])
+        return tuple(out)
+
+    # The first search ends on the count that the original single pass used (``search_checks``).
+    outcome = run(q0, q1, coarse, search_checks, first=True)
+    if outcome.raw is None:
+        if budget.stopped is not None:
+            return done(_stopped_status(budget), msg=_stop_message(budget))
+        return done(MotionStatus.NO_PATH, msg=f"{planner} found no path ({outcome.status})")
+    path = dense_valid((outcome.simplified, outcome.raw), q0, q1)
+    if path is None and coarse > 1.0:
+        path = repair(_pin_ends(outcome.simplified or outcome.raw, q0, q1))
+        if path is None:  # a segment could not be repaired: one search at the full resolution
+            outcome = run(q0, q1, 1.0, search_checks)
+            if outcome.raw is not None:
+                path = dense_valid((outcome.simplified, outcome.raw), q0, q1)
+    if path is not None:
+        return done(MotionStatus.SOLVED, path)
+    if budget.stopped is not None:
+        return done(_stopped_status(budget), msg=_stop_message(budget))
     return done(MotionStatus.NO_PATH, msg=f"{planner}'s path failed the dense re-check")
-
-
-def _passes(coarse: float) -> tuple[float, ...]:
-    """The search resolutions to try, as multiples of the space's: coarse first, then exact."""
-    return (coarse, 1.0) if coarse > 1.0 else (1.0,)
 
 
 def _config(q: Sequence[float], n: int, label: str) -> Config:

@@ -18,6 +18,7 @@ SHELF_CLEARANCE = 0.25  # board underside above the table top
 SHELF_THICKNESS = 0.02
 RADIUS = 0.02
 HEIGHT = 0.12
+PACKED_EMPTY_SHARE = 0.3
 COLORS = ("red", "green", "blue", "yellow", "orange", "purple")
 
 
@@ -31,7 +32,11 @@ class BenchScene:
 
 
 def packed_objects(rng: random.Random) -> tuple[ObjectSpec, ...]:
-    """Cylinders in a hexagonal lattice with a random gap of 4-10 mm, over the table's middle."""
+    """Cylinders in a hexagonal lattice with a random gap of 4-10 mm, over the table's middle.
+
+    A share of the sites is left empty, as on a table a run has begun to clear: with every site
+    taken no finger fits beside any object, and no grasp (nor a query near one) could be asked.
+    """
     gap = rng.uniform(0.004, 0.010)
     pitch = 2 * RADIUS + gap
     row = pitch * math.sqrt(3) / 2
@@ -41,6 +46,8 @@ def packed_objects(rng: random.Random) -> tuple[ObjectSpec, ...]:
         shift = pitch / 2 if i % 2 else 0.0
         for j in range(int(0.40 / pitch) + 1):
             y = -0.20 + shift + j * pitch
+            if rng.random() < PACKED_EMPTY_SHARE:
+                continue
             out.append(ObjectSpec(f"p{len(out)}", "cylinder", (round(x, 5), round(y, 5)), radius=RADIUS,
                                   height=HEIGHT, color=COLORS[len(out) % len(COLORS)]))
     return tuple(out)

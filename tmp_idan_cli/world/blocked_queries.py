@@ -10,6 +10,7 @@ straight line is not are kept.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import math
 import random
 from dataclasses import dataclass
@@ -38,7 +39,7 @@ SHOULDER_Y = 0.26  # the shoulders' y, for side approaches along the radial
 HANDOVER_POINT = (0.70, 0.0, 0.20)
 HANDOVER_POINT_UNDER_SHELF = (0.36, 0.0, 0.12)  # in front of the table: the board spans it
 ATTEMPTS_PER_QUERY = 30
-MAX_FAILED_DRAWS = 150  # a kind the scene hardly offers (handover under the board) gives up
+MAX_FAILED_DRAWS = 300  # a kind the scene hardly offers (handover under the board) gives up
 DRAW_ROUNDS = 8  # draws per wanted query of a kind before settling for fewer
 IK_RESEEDS = 3
 SHELF_REST = (0.40, 0.30, 0.05)  # gripper in front of the table, below the board's height
@@ -63,12 +64,15 @@ class BlockedQuery:
     held: str | None = None
     attach_q: Config | None = None
     ignored: tuple[str, ...] = ()
+    other: Config | None = None  # the other arm's configuration (home when None)
 
 
 @contextlib.contextmanager
 def query_state(world: PlanningWorld, query: BlockedQuery) -> Iterator[None]:
     """The world as the query needs it (the object in hand), restored afterwards."""
     with world.saved():
+        other = Arm.RIGHT if query.arm is Arm.LEFT else Arm.LEFT
+        world.set_arm(other, query.other if query.other is not None else bm.home(other))
         if query.held is not None and query.attach_q is not None:
             world.set_arm(query.arm, query.attach_q)
             world.attach(query.arm, query.held)
@@ -157,7 +161,12 @@ class QueryDrawer:
         arm = Arm.LEFT if spec.position[1] > 0 else Arm.RIGHT
         if abs(spec.position[1]) < 0.12 and rng.random() < 0.5:
             arm = Arm.RIGHT if arm is Arm.LEFT else Arm.LEFT
-        heading = rng.uniform(-math.pi / 2, math.pi / 2) if not self.shelf else rng.uniform(-0.4, 0.4)
+        if self.shelf:
+            heading = rng.uniform(-0.4, 0.4)
+        elif self.scene == "packed":  # fingers into the lattice's holes, which lie at 0, 60 and 120 degrees
+            heading = rng.choice((0.0, math.pi / 3, -math.pi / 3)) + rng.uniform(-0.05, 0.05)
+        else:
+            heading = rng.uniform(-math.pi / 2, math.pi / 2)
         home = self.rest[arm]
         with w.saved():
             grasp_pose = self.grasp_pose(spec, arm, heading)
@@ -184,6 +193,8 @@ class QueryDrawer:
                     return BlockedQuery(self.scene, kind, arm, start, pre, seed, ignored=touched)  # type: ignore[arg-type]
                 return None
             turn = rng.choice((-1, 1)) * rng.uniform(math.pi / 3, math.pi / 2) if not self.shelf else rng.uniform(-0.5, 0.5)
+            if self.scene == "packed":
+                turn = rng.choice((-1, 1)) * math.pi / 3
             grasp = self._ik(arm, grasp_pose, pre, rng)
             if not self._valid(arm, grasp, target):
                 return None
@@ -231,6 +242,8 @@ def draw_queries(world: PlanningWorld, scene: str, table_height: float, *, shelf
             for _ in range(ATTEMPTS_PER_QUERY):
                 query = drawer.draw(kind, rng, first_seed + len(out))
                 if query is not None:
+                    other = Arm.RIGHT if query.arm is Arm.LEFT else Arm.LEFT
+                    query = dataclasses.replace(query, other=drawer.rest[other])
                     out.append(query)
                     found += 1
                     break

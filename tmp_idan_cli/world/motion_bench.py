@@ -95,7 +95,7 @@ def run_bench(
 ) -> BenchSummary:
     """Draw ``queries`` blocked queries spread over ``scenes`` and the query kinds; plan each."""
     # One more per kind than an even share: some kinds are rare in some scenes (see draw_queries).
-    per_kind = math.ceil(queries / (len(scenes) * len(QUERY_KINDS))) + 1
+    per_kind = math.ceil(queries / (len(scenes) * len(QUERY_KINDS))) + 2
     t0 = time.perf_counter()
     worlds: list[tuple[PlanningWorld, list[BlockedQuery]]] = []
     try:
