@@ -93,7 +93,9 @@ def search(
     """Plan from ``start`` to ``goal`` with one OMPL planner, every check through ``budget``.
 
     With ``simplify_max_checks`` set, an exact path is then simplified with the budget's cap
-    raised to that many checks.
+    raised to that many checks. ``resolution`` is the step between the states checked along a
+    motion; ``range_fraction`` sets the planner's range (if it has one) to that share of the
+    space's maximum extent, None keeps OMPL's default.
     """
     n = len(start)
     state_space = ob.RealVectorStateSpace(n)

@@ -1,9 +1,13 @@
 """Motion planner: ``plan_motion``, one joint-space query from start to goal over the protocol.
 
 Order of work: bounds and validity of start and goal, the straight line (returned as is when
-valid), one OMPL search, simplification, then a dense joint-space re-check of the path that is
-returned; the simplified path falls back to the raw one if it fails that re-check. All of it runs
-on one budget of validity checks (reproducible) and a wall-clock bound (a safety net).
+valid), one OMPL search whose motions are checked ``COARSE_FACTOR`` times coarser than the space's
+resolution, simplification, then a dense joint-space re-check of the path that is returned, at
+the full resolution; the simplified path falls back to the raw one if it fails that re-check, and
+a path that still clips something is repaired segment by segment by full-resolution searches (a
+last full-resolution search from start to goal if a repair fails). Every path returned has passed
+the dense re-check against the space's own ``is_valid``. All of it runs on one budget of validity
+checks (reproducible) and a wall-clock bound (a safety net).
 """
 
 from __future__ import annotations
@@ -74,6 +78,8 @@ def plan_motion(
     re-check of the returned path comes on top; ``time_limit_s`` bounds all but that re-check.
     ``anytime`` lets optimizing planners
     spend the whole budget improving their path instead of returning the first one.
+    ``coarse`` (default ``COARSE_FACTOR``; 1 turns lazy edge checks off) and ``range_fraction``
+    (default ``RANGE_FRACTION``; 0.2 is OMPL's own) tune the search.
     A ``KeyboardInterrupt`` or an exception from ``is_valid`` ends the search and is re-raised.
     Not thread-safe: OMPL's seed is process-wide, so plan one query at a time.
     """
@@ -90,6 +96,10 @@ def plan_motion(
     checks = default_max_checks(time_limit_s) if max_checks is None else max_checks
     if checks < 2:
         raise ValueError(f"max_checks must be at least 2 (start and goal), not {checks}")
+    if not coarse >= 1.0:
+        raise ValueError(f"coarse must be at least 1, not {coarse}")
+    if not (range_fraction is None or range_fraction > 0):
+        raise ValueError(f"range_fraction must be positive, not {range_fraction}")
     step = resolution_of(space)
     search_checks = max(2, checks - int(SIMPLIFY_SHARE * checks))
     budget = CheckBudget(space, search_checks, time_limit_s, cancel)

@@ -1,8 +1,8 @@
 """World backend: ``tmp-idan bench-motion``'s work: blocked queries planned on real Baxter worlds.
 
 One planning world per scene (packed, shelf, scatter); its queries (``blocked_queries``) are
-planned one at a time, query k with seed k, under the scenario default's 1 s bound and check
-budget. The summary gives the median, p95, share solved, checks per query and time per check.
+planned one at a time, each with its own fixed seed, under the scenario default's 1 s bound and
+check budget. The summary gives the median, p95, share solved, checks per query and time per check.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import time
 from dataclasses import asdict, dataclass
 from typing import Any, Callable, Sequence
 
-from tmp_idan_cli.motion.planner import DIRECT, plan_motion
+from tmp_idan_cli.motion.planner import plan_motion
 from tmp_idan_cli.motion.planners import DEFAULT_PLANNER
 from tmp_idan_cli.world.bench_scenes import SCENE_KINDS, add_board, bench_scene
 from tmp_idan_cli.world.blocked_queries import QUERY_KINDS, BlockedQuery, draw_queries, query_state
@@ -107,6 +107,7 @@ def run_bench(
             drawn = draw_queries(world, name, scene.spec.table.height, shelf=scene.board is not None,
                                  per_kind=per_kind, first_seed=sum(len(q) for _, q in worlds))
             worlds.append((world, drawn))
+        worlds = _trimmed(worlds, queries)
         draw_s = time.perf_counter() - t0
         if on_drawn is not None:
             on_drawn(sum(len(q) for _, q in worlds))
@@ -122,6 +123,19 @@ def run_bench(
             world.close()
 
 
+def _trimmed(worlds: list[tuple[PlanningWorld, list[BlockedQuery]]],
+             wanted: int) -> list[tuple[PlanningWorld, list[BlockedQuery]]]:
+    """At most ``wanted`` queries, taken evenly: the first of every (scene, kind), then the second..."""
+    ranked = []
+    for w, (_, drawn) in enumerate(worlds):
+        seen: dict[str, int] = {}
+        for query in drawn:
+            seen[query.kind] = seen.get(query.kind, -1) + 1
+            ranked.append((seen[query.kind], w, QUERY_KINDS.index(query.kind), query.seed))
+    keep = {seed for *_, seed in sorted(ranked)[:wanted]}
+    return [(world, [q for q in drawn if q.seed in keep]) for world, drawn in worlds]
+
+
 def plan_query(world: PlanningWorld, query: BlockedQuery, planner: str) -> QueryRecord:
     with query_state(world, query):
         space = world.space(query.arm, query.ignored)
@@ -130,5 +144,3 @@ def plan_query(world: PlanningWorld, query: BlockedQuery, planner: str) -> Query
     return QueryRecord(query.scene, query.kind, query.arm.value, query.seed, result.solved, result.time_s,
                        result.validity_checks, result.planner, result.path_length, result.hit_time_limit)
 
-
-__all__ = ["DIRECT", "BenchSummary", "QueryRecord", "run_bench", "percentile"]

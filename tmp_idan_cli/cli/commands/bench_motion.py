@@ -14,7 +14,7 @@ SCENES = ("packed", "shelf", "scatter")  # world/bench_scenes.py's SCENE_KINDS, 
 
 
 @click.command("bench-motion")
-@click.option("--queries", type=click.IntRange(12), default=60, show_default=True,
+@click.option("--queries", type=click.IntRange(1), default=60, show_default=True,
               help="Blocked queries wanted, spread over the scenes and query kinds.")
 @click.option("--planner", type=click.Choice(planner_names()), default=DEFAULT_PLANNER, show_default=True)
 @click.option("--scene", "scenes", type=click.Choice(SCENES), multiple=True,
