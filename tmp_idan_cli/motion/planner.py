@@ -137,6 +137,7 @@ def plan_motion(
 
     ompl_search.set_quiet(debug)
     ompl_search.seed_rng(seed)
+
     def run(a: Config, b: Config, factor: float, share: int, first: bool = False) -> Any:
         """One search from a to b at ``factor`` times the resolution, on ``share`` more checks.
 
@@ -160,7 +161,8 @@ def plan_motion(
         budget.raise_error()
         return outcome
 
-    def dense_valid(candidates: Sequence[tuple[Config, ...] | None], a: Config, b: Config) -> tuple[Config, ...] | None:
+    def dense_valid(candidates: Sequence[tuple[Config, ...] | None], a: Config,
+                    b: Config) -> tuple[Config, ...] | None:
         """The first candidate whose every point at the full resolution is valid (ends pinned)."""
         for candidate in candidates:
             if candidate is not None:

@@ -147,8 +147,8 @@ class QueryDrawer:
             return _side_pose(x + PAD_CENTER_BACK * math.cos(a), y + PAD_CENTER_BACK * math.sin(a), z, a)
         return _top_pose(x, y, self.table_height + spec.full_height - TOP_DEPTH, heading)
 
-    def _valid(self, arm: Arm, q: Sequence[float] | None, ignored: frozenset[int]) -> bool:
-        return q is not None and self.world.is_valid(arm, q, ignored)
+    def _valid(self, arm: Arm, q: Sequence[float], ignored: frozenset[int]) -> bool:
+        return self.world.is_valid(arm, q, ignored)
 
     def _blocked(self, arm: Arm, a: Config, b: Config, ignored: frozenset[int]) -> bool:
         step = resolution_of(self.world.space(arm))
@@ -156,7 +156,6 @@ class QueryDrawer:
 
     def draw(self, kind: str, rng: random.Random, seed: int) -> BlockedQuery | None:
         """One attempt at a blocked query of ``kind``; None when this draw does not give one."""
-        w = self.world
         spec = rng.choice(self.candidates)
         arm = Arm.LEFT if spec.position[1] > 0 else Arm.RIGHT
         if abs(spec.position[1]) < 0.12 and rng.random() < 0.5:
@@ -167,49 +166,59 @@ class QueryDrawer:
             heading = rng.choice((0.0, math.pi / 3, -math.pi / 3)) + rng.uniform(-0.05, 0.05)
         else:
             heading = rng.uniform(-math.pi / 2, math.pi / 2)
-        home = self.rest[arm]
-        with w.saved():
+        with self.world.saved():
             grasp_pose = self.grasp_pose(spec, arm, heading)
-            pre = self._ik(arm, _back(grasp_pose, PRE_GRASP_BACKOFF), home, rng)
-            none: frozenset[int] = frozenset()
-            target = w.object_bodies([spec.id])
-            if not self._valid(arm, pre, none):
+            pre = self._ik(arm, _back(grasp_pose, PRE_GRASP_BACKOFF), self.rest[arm], rng)
+            if pre is None or not self._valid(arm, pre, frozenset()):
                 return None
-            assert pre is not None
             if kind == "reach":
-                # From where a run leaves the arm: at rest, above its pad after a place, or at the
-                # grasp of another object it let go of.
-                start = home
-                touched: tuple[str, ...] = ()
-                source = rng.random()
-                if source < 0.3 and not self.shelf:
-                    start = self._ik(arm, self._pad_pose(arm, 0.12, grasp_pose, rng), home, rng)  # type: ignore[assignment]
-                elif source < 0.8:
-                    other = rng.choice(list(w.specs.values()))
-                    start = self._ik(arm, self.grasp_pose(other, arm, heading), home, rng)  # type: ignore[assignment]
-                    touched = (other.id,)
-                allowed = w.object_bodies(touched)
-                if self._valid(arm, start, allowed) and self._blocked(arm, start, pre, allowed):
-                    return BlockedQuery(self.scene, kind, arm, start, pre, seed, ignored=touched)  # type: ignore[arg-type]
-                return None
-            turn = rng.choice((-1, 1)) * rng.uniform(math.pi / 3, math.pi / 2) if not self.shelf else rng.uniform(-0.5, 0.5)
-            if self.scene == "packed":
-                turn = rng.choice((-1, 1)) * math.pi / 3
-            grasp = self._ik(arm, grasp_pose, pre, rng)
-            if not self._valid(arm, grasp, target):
-                return None
-            assert grasp is not None
-            if kind == "grasp":
-                turned = self._ik(arm, _back(self.grasp_pose(spec, arm, heading + turn), PRE_GRASP_BACKOFF), pre, rng)
-                if self._valid(arm, turned, none) and self._blocked(arm, turned, grasp, target):  # type: ignore[arg-type]
-                    return BlockedQuery(self.scene, kind, arm, turned, grasp, seed, ignored=(spec.id,))  # type: ignore[arg-type]
-                return None
-            w.set_arm(arm, grasp)
-            w.attach(arm, spec.id)
-            goal = self._ik(arm, self._carry_pose(kind, arm, grasp_pose, rng), grasp, rng)
-            if self._valid(arm, goal, none) and self._valid(arm, grasp, none) and self._blocked(arm, grasp, goal, none):  # type: ignore[arg-type]
-                return BlockedQuery(self.scene, kind, arm, grasp, goal, seed, held=spec.id, attach_q=grasp)  # type: ignore[arg-type]
+                return self._reach(arm, heading, grasp_pose, pre, rng, seed)
+            return self._from_grasp(kind, spec, arm, heading, grasp_pose, pre, rng, seed)
+
+    def _reach(self, arm: Arm, heading: float, grasp_pose: Pose, pre: Config, rng: random.Random,
+               seed: int) -> BlockedQuery | None:
+        """To the pre-grasp from where a run leaves the arm: at rest, above its pad after a place,
+        or at the grasp of another object it let go of."""
+        w = self.world
+        start: Config | None = self.rest[arm]
+        touched: tuple[str, ...] = ()
+        source = rng.random()
+        if source < 0.3 and not self.shelf:
+            start = self._ik(arm, self._pad_pose(arm, 0.12, grasp_pose, rng), self.rest[arm], rng)
+        elif source < 0.8:
+            other = rng.choice(list(w.specs.values()))
+            start = self._ik(arm, self.grasp_pose(other, arm, heading), self.rest[arm], rng)
+            touched = (other.id,)
+        allowed = w.object_bodies(touched)
+        if start is None or not self._valid(arm, start, allowed) or not self._blocked(arm, start, pre, allowed):
             return None
+        return BlockedQuery(self.scene, "reach", arm, start, pre, seed, ignored=touched)
+
+    def _from_grasp(self, kind: str, spec: ObjectSpec, arm: Arm, heading: float, grasp_pose: Pose, pre: Config,
+                    rng: random.Random, seed: int) -> BlockedQuery | None:
+        """``grasp``: down to the grasp from a pre-grasp turned 60-90 degrees (30 under the shelf);
+        ``carry`` and ``handover``: from the grasp, the object in hand, to a pad or the handover point."""
+        w = self.world
+        target = w.object_bodies([spec.id])
+        turn = rng.choice((-1, 1)) * rng.uniform(math.pi / 3, math.pi / 2) if not self.shelf else rng.uniform(-0.5, 0.5)
+        if self.scene == "packed":
+            turn = rng.choice((-1, 1)) * math.pi / 3
+        grasp = self._ik(arm, grasp_pose, pre, rng)
+        if grasp is None or not self._valid(arm, grasp, target):
+            return None
+        if kind == "grasp":
+            turned = self._ik(arm, _back(self.grasp_pose(spec, arm, heading + turn), PRE_GRASP_BACKOFF), pre, rng)
+            if turned is None or not self._valid(arm, turned, frozenset()) or not self._blocked(arm, turned, grasp, target):
+                return None
+            return BlockedQuery(self.scene, kind, arm, turned, grasp, seed, ignored=(spec.id,))
+        w.set_arm(arm, grasp)
+        w.attach(arm, spec.id)
+        goal = self._ik(arm, self._carry_pose(kind, arm, grasp_pose, rng), grasp, rng)
+        none: frozenset[int] = frozenset()
+        if goal is None or not (self._valid(arm, goal, none) and self._valid(arm, grasp, none)
+                                and self._blocked(arm, grasp, goal, none)):
+            return None
+        return BlockedQuery(self.scene, kind, arm, grasp, goal, seed, held=spec.id, attach_q=grasp)
 
     def _carry_pose(self, kind: str, arm: Arm, grasp_pose: Pose, rng: random.Random) -> Pose:
         if kind == "handover":
