@@ -61,7 +61,7 @@ def _print_tables(result: dict[str, Any]) -> None:
     out = console()
     table = Table(title=f"blocked queries, {result['planner']}, {result['time_limit_s']:g} s bound",
                   title_justify="left")
-    for column in ("group", "queries", "solved", "median ms", "p95 ms", "max ms", "checks", "us/check"):
+    for column in ("group", "queries", "solved", "median ms", "p95 ms", "max ms", "mean checks", "us/check"):
         table.add_column(column, justify="right" if column != "group" else "left", no_wrap=True)
 
     def row(name: str, s: dict[str, Any]) -> None:
