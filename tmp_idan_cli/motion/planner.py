@@ -73,7 +73,8 @@ def plan_motion(
     """Plan a collision-free joint-space path from ``start`` to ``goal`` in ``space``.
 
     ``max_checks`` (default: ``default_max_checks(time_limit_s)``) bounds the validity checks of
-    the search and simplification (the search may use all but ``SIMPLIFY_SHARE`` of it); with the
+    the searches (the coarse one, repairs, a fine fallback) and their simplification (the first
+    search may use all but ``SIMPLIFY_SHARE`` of it); with the
     same seed the same query gives the same path unless ``time_limit_s`` fires first. The dense
     re-check of the returned path comes on top; ``time_limit_s`` bounds all but that re-check.
     ``anytime`` lets optimizing planners
