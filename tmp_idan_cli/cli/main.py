@@ -22,6 +22,7 @@ COMMANDS: dict[str, str] = {
     "bench-engine": "tmp_idan_cli.cli.commands.bench_engine:bench_engine",
     "bench": "tmp_idan_cli.cli.commands.bench:bench",
     "graph": "tmp_idan_cli.cli.commands.graph:graph",
+    "bench-motion": "tmp_idan_cli.cli.commands.bench_motion:bench_motion",
 }
 
 

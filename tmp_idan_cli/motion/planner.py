@@ -1,15 +1,19 @@
 """Motion planner: ``plan_motion``, one joint-space query from start to goal over the protocol.
 
 Order of work: bounds and validity of start and goal, the straight line (returned as is when
-valid), one OMPL search, simplification, then a dense joint-space re-check of the path that is
-returned; the simplified path falls back to the raw one if it fails that re-check. All of it runs
-on one budget of validity checks (reproducible) and a wall-clock bound (a safety net).
+valid), one OMPL search whose motions are checked ``COARSE_FACTOR`` times coarser than the space's
+resolution, simplification, then a dense joint-space re-check of the path that is returned, at
+the full resolution; the simplified path falls back to the raw one if it fails that re-check, and
+a path that still clips something is repaired segment by segment by full-resolution searches (a
+last full-resolution search from start to goal if a repair fails). Every path returned has passed
+the dense re-check against the space's own ``is_valid``. All of it runs on one budget of validity
+checks (reproducible) and a wall-clock bound (a safety net).
 """
 
 from __future__ import annotations
 
 import time
-from typing import Callable, Sequence
+from typing import Any, Callable, Sequence
 
 from tmp_idan_cli.motion.budget import CheckBudget, StopReason, sigint_stops
 from tmp_idan_cli.motion.path_check import first_invalid, motion_is_valid, path_length
@@ -31,6 +35,18 @@ SIMPLIFY_SHARE = 0.2
 
 DIRECT = "direct"
 
+# Lazy edge validation: the search checks its motions this many times coarser than the space's
+# resolution, and the path it returns is then checked at the full resolution, segment by segment;
+# a segment that clips something is re-planned at the full resolution between its (valid) ends.
+# Measured with `tmp-idan bench-motion` (57 blocked queries, RRTConnect): 1 (off) solved 44 with
+# a median of 2,158 checks; 16 solved all 57 with a median of 582 (see README, Motion planning).
+COARSE_FACTOR = 16.0
+REPAIR_DIVISOR = 4  # a clipped segment's re-plan gets this share of the search's checks
+
+# The planners' step (OMPL's "range") as a fraction of the space's maximum extent (12.4 rad for a
+# Baxter arm): 0.04 is half a radian, where OMPL's default 0.2 makes long, rarely valid motions.
+RANGE_FRACTION: float | None = 0.04
+
 
 def default_max_checks(time_limit_s: float) -> int:
     """The check budget that normally ends a query before ``time_limit_s`` does."""
@@ -51,20 +67,27 @@ def plan_motion(
     try_direct: bool = True,
     anytime: bool = False,
     debug: bool = False,
+    coarse: float | None = None,
+    range_fraction: float | None = None,
 ) -> MotionResult:
     """Plan a collision-free joint-space path from ``start`` to ``goal`` in ``space``.
 
     ``max_checks`` (default: ``default_max_checks(time_limit_s)``) bounds the validity checks of
-    the search and simplification (the search may use all but ``SIMPLIFY_SHARE`` of it); with the
+    the searches (the coarse one, repairs, a fine fallback) and their simplification (the first
+    search may use all but ``SIMPLIFY_SHARE`` of it); with the
     same seed the same query gives the same path unless ``time_limit_s`` fires first. The dense
     re-check of the returned path comes on top; ``time_limit_s`` bounds all but that re-check.
     ``anytime`` lets optimizing planners
     spend the whole budget improving their path instead of returning the first one.
+    ``coarse`` (default ``COARSE_FACTOR``; 1 turns lazy edge checks off) and ``range_fraction``
+    (default ``RANGE_FRACTION``; 0.2 is OMPL's own) tune the search.
     A ``KeyboardInterrupt`` or an exception from ``is_valid`` ends the search and is re-raised.
     Not thread-safe: OMPL's seed is process-wide, so plan one query at a time.
     """
     t0 = time.perf_counter()
     spec = get_spec(planner)
+    coarse = COARSE_FACTOR if coarse is None else coarse
+    range_fraction = RANGE_FRACTION if range_fraction is None else range_fraction
     n = dimension(space)
     q0, q1 = _config(start, n, "start"), _config(goal, n, "goal")
     if time_limit_s <= 0:
@@ -74,8 +97,13 @@ def plan_motion(
     checks = default_max_checks(time_limit_s) if max_checks is None else max_checks
     if checks < 2:
         raise ValueError(f"max_checks must be at least 2 (start and goal), not {checks}")
+    if not coarse >= 1.0:
+        raise ValueError(f"coarse must be at least 1, not {coarse}")
+    if not (range_fraction is None or range_fraction > 0):
+        raise ValueError(f"range_fraction must be positive, not {range_fraction}")
     step = resolution_of(space)
-    budget = CheckBudget(space, max(2, checks - int(SIMPLIFY_SHARE * checks)), time_limit_s, cancel)
+    search_checks = max(2, checks - int(SIMPLIFY_SHARE * checks))
+    budget = CheckBudget(space, search_checks, time_limit_s, cancel)
 
     def done(
         status: MotionStatus, path: tuple[Config, ...] = (), name: str = planner, msg: str = ""
@@ -110,24 +138,82 @@ def plan_motion(
 
     ompl_search.set_quiet(debug)
     ompl_search.seed_rng(seed)
-    with sigint_stops(budget):
-        outcome = ompl_search.search(
-            space, q0, q1, spec, budget,
-            resolution=step, time_limit_s=time_limit_s, anytime=anytime,
-            simplify_max_checks=checks if simplify else None,
-        )
-    budget.raise_error()
+
+    def run(a: Config, b: Config, factor: float, share: int, first: bool = False) -> Any:
+        """One search from a to b at ``factor`` times the resolution, on ``share`` more checks.
+
+        The first search counts the checks already made (start, goal, straight line) against its
+        share, as the single search always did: with ``coarse=1`` results stay as they were. No
+        search goes past ``checks`` in all.
+        """
+        if first:
+            budget.restart(search_checks)
+            simplify_cap = checks
+        else:  # later searches (repairs, the fine fallback) live on what is left of the same budget
+            budget.restart(min(budget.count + share, checks))
+            simplify_cap = min(budget.count + share + int(SIMPLIFY_SHARE * checks), checks)
+        with sigint_stops(budget):
+            outcome = ompl_search.search(
+                space, a, b, spec, budget,
+                resolution=step * factor, time_limit_s=time_limit_s, anytime=anytime,
+                simplify_max_checks=simplify_cap if simplify else None,
+                range_fraction=range_fraction,
+            )
+        budget.raise_error()
+        return outcome
+
+    def dense_valid(candidates: Sequence[tuple[Config, ...] | None], a: Config,
+                    b: Config) -> tuple[Config, ...] | None:
+        """The first candidate whose every point at the full resolution is valid (ends pinned)."""
+        for candidate in candidates:
+            if candidate is not None:
+                path = _pin_ends(candidate, a, b)
+                if first_invalid(budget.unbudgeted, path, step) is None:
+                    return path
+        return None
+
+    def repair(path: tuple[Config, ...]) -> tuple[Config, ...] | None:
+        """The coarse path with each segment that clips something re-planned at full resolution.
+
+        Every vertex is checked again (cheap insurance: the search checked them already) and a
+        segment is kept when its interior is valid at the full resolution, replaced by a fine
+        search between its ends otherwise: what comes back passed a full dense check.
+        """
+        if not budget.unbudgeted(path[0]):
+            return None
+        out = [path[0]]
+        for a, b in zip(path, path[1:]):
+            if not budget.unbudgeted(b):
+                return None
+            if motion_is_valid(budget.unbudgeted, a, b, step):
+                out.append(b)
+                continue
+            sub = run(a, b, 1.0, max(2, search_checks // REPAIR_DIVISOR))
+            piece = dense_valid((sub.simplified, sub.raw), a, b) if sub.raw is not None else None
+            if piece is None:
+                return None
+            out.extend(piece[1:])
+        return tuple(out)
+
+    # The first search ends on the count that the original single pass used (``search_checks``).
+    outcome = run(q0, q1, coarse, search_checks, first=True)
     if outcome.raw is None:
         if budget.stopped is not None:
             return done(_stopped_status(budget), msg=_stop_message(budget))
         return done(MotionStatus.NO_PATH, msg=f"{planner} found no path ({outcome.status})")
-
-    for candidate in (outcome.simplified, outcome.raw):
-        if candidate is None:
-            continue
-        path = _pin_ends(candidate, q0, q1)
-        if first_invalid(budget.unbudgeted, path, step) is None:
-            return done(MotionStatus.SOLVED, path)
+    # Measured on bench-motion: checking the raw path before repairing the simplified one costs
+    # fewer checks (median 582 against 703), raw RRT segments being short enough to rarely clip.
+    path = dense_valid((outcome.simplified, outcome.raw), q0, q1)
+    if path is None and coarse > 1.0:
+        path = repair(_pin_ends(outcome.simplified or outcome.raw, q0, q1))
+        if path is None:  # a segment could not be repaired: one search at the full resolution
+            outcome = run(q0, q1, 1.0, search_checks)
+            if outcome.raw is not None:
+                path = dense_valid((outcome.simplified, outcome.raw), q0, q1)
+    if path is not None:
+        return done(MotionStatus.SOLVED, path)
+    if budget.stopped is not None:
+        return done(_stopped_status(budget), msg=_stop_message(budget))
     return done(MotionStatus.NO_PATH, msg=f"{planner}'s path failed the dense re-check")
 
 
