@@ -43,10 +43,11 @@ def test_andor_by_suffix_and_by_format(at_root: Path, tmp_path: Path) -> None:
 
 
 def test_format_forces_the_kind(at_root: Path) -> None:
-    # read as a scenario, a domain lacks 'domain' and has unknown keys
+    # read as a scenario, a domain is named for what it is, not listed as a dozen unknown keys
     with pytest.raises(SchemaError) as info:
         validate_path("domains/pick-place.yaml", format="scenario")
-    assert any(p.message == "missing required key 'domain'" for p in info.value.problems)
+    assert [p.message for p in info.value.problems] == [
+        "this is a domain file (it has 'hyper_arcs'), expected a scenario file such as scenarios/clutter-4.yaml"]
 
 
 def test_undetectable_kind(tmp_path: Path) -> None:

@@ -10,6 +10,7 @@ collected and raised together as ``SemanticError``.  Quirks of real files become
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 
 from tmp_idan_cli.errors import InputSyntaxError, Problem, SemanticError, Severity
@@ -24,6 +25,10 @@ __all__ = ["read_andor", "parse_andor", "domain_to_yaml"]
 
 _HEADER = "'NAME NODE_COUNT GOAL_NODE'"
 _ARC = "'HYPERARC CHILD_COUNT PARENT COST -'"
+# what the authors' C++ reader (``std::stoi``/``std::stod``) takes; Python's int() and float() would
+# also take ``1_0`` as 10 and words such as ``infinity``
+_WHOLE = re.compile(r"[+-]?[0-9]+")
+_DECIMAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
 
 
 @dataclass(frozen=True)
@@ -103,11 +108,12 @@ class _Reader:
 
     def number(self, line: _Line, token: int, what: str, *, whole: bool = False) -> float:
         text = line.tokens[token]
-        try:
-            value = int(text) if whole else float(text)
-        except ValueError:
+        if not (_WHOLE if whole else _DECIMAL).fullmatch(text):
             kind = "a whole number" if whole else "a number"
-            raise self.fail(line.number, line.columns[token], f"{what} '{text}' is not {kind}") from None
+            raise self.fail(line.number, line.columns[token], f"{what} '{text}' is not {kind}")
+        if len(text) > 300:  # int() refuses 4,300 digits; no count or cost needs so many
+            raise self.fail(line.number, line.columns[token], f"{what} has {len(text)} digits: too large")
+        value = int(text) if whole else float(text)
         if not math.isfinite(value):
             raise self.fail(line.number, line.columns[token], f"{what} '{text}' is not a finite number")
         return value
@@ -117,6 +123,9 @@ def parse_andor(text: str, file: str = "<string>", *, goal_required: bool = True
     """Read ANDOR text into a static ``Domain`` (no virtual node; ``goal`` is the file's goal)."""
     reader = _Reader(text, file)
     header = reader.next_line("the header " + _HEADER)
+    if _looks_like_yaml(file, header):
+        raise reader.fail(header.number, 1, "this is a YAML file, expected ANDOR text (first line "
+                          f"{_HEADER}): YAML domains are read as they are, without conversion")
     if len(header.tokens) != 3:
         raise reader.fail(header.number, 1, f"expected the header {_HEADER}, got {len(header.tokens)} fields")
     name, goal = header.tokens[0], header.tokens[2]
@@ -135,6 +144,12 @@ def parse_andor(text: str, file: str = "<string>", *, goal_required: bool = True
     reader.found.add(SemanticError, check_domain(domain, at, goal_required=goal_required))
     reader.found.raise_if_errors()
     return LoadedDomain(domain, file, reader.found.sorted_warnings())
+
+
+def _looks_like_yaml(file: str, header: _Line) -> bool:
+    first = header.tokens[0]
+    return file.lower().endswith((".yaml", ".yml")) or first.endswith(":") or first in ("---", "%YAML") or (
+        first.startswith("#"))
 
 
 def _read_nodes(reader: _Reader, count: int) -> dict[str, Node]:

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from tmp_idan_cli.errors import Problem, SemanticError
 from tmp_idan_cli.schema.domain import Domain
 from tmp_idan_cli.schema.domain_checks import check_domain
+from tmp_idan_cli.schema.file_kind import require_kind
 from tmp_idan_cli.schema.pydantic_problems import start_document, validate_document
 from tmp_idan_cli.schema.yaml_positions import YamlDocument, load_yaml, parse_yaml
 
@@ -27,6 +28,7 @@ class LoadedDomain:
 
 def domain_from_document(doc: YamlDocument, *, goal_required: bool = True) -> LoadedDomain:
     """Validate parsed YAML as a domain; raises ``SchemaError``/``SemanticError`` with every problem."""
+    require_kind(doc, "domain")
     found = start_document(doc, "a domain file must be a mapping (name, nodes, hyper_arcs)")
     domain = validate_document(doc, Domain, found)
     found.add(SemanticError, check_domain(domain, doc, goal_required=goal_required))

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 from tmp_idan_cli.errors import FileMissingError, InputError, Problem, SchemaError, SemanticError, Severity
 from tmp_idan_cli.schema.clutter import TableFull, generate_clutter
 from tmp_idan_cli.schema.domain_loader import LoadedDomain, load_domain
+from tmp_idan_cli.schema.file_kind import require_kind
+from tmp_idan_cli.schema.input_file import require_regular_file
 from tmp_idan_cli.schema.problems import Collector
 from tmp_idan_cli.schema.pydantic_problems import start_document, validate_document
 from tmp_idan_cli.schema.scenario import (
@@ -51,8 +53,13 @@ def _load_referenced_domain(doc: YamlDocument, found: Collector) -> LoadedDomain
     if not isinstance(ref, str):
         return None  # the schema reports a missing or non-string domain
     resolved = os.path.normpath(os.path.join(os.path.dirname(doc.file), ref))
-    if not os.path.isfile(resolved):
+    if not os.path.exists(resolved):
         found.add(FileMissingError, [doc.problem(("domain",), f"domain file not found: {resolved}")])
+        return None
+    try:
+        require_regular_file(resolved, what=f"domain file {resolved}")
+    except FileMissingError as missing:  # said at the scenario's ``domain:`` key, where the fix is
+        found.add(FileMissingError, [doc.problem(("domain",), p.message) for p in missing.problems])
         return None
     try:
         loaded = load_domain(resolved)
@@ -176,6 +183,7 @@ def _from_clutter(spec: ScenarioFile, doc: YamlDocument, found: Collector) -> Sc
 
 def scenario_from_document(doc: YamlDocument) -> LoadedScenario:
     """Validate parsed YAML as a scenario; raises an ``InputError`` subclass with every problem."""
+    require_kind(doc, "scenario")
     found = start_document(doc, "a scenario file must be a mapping (domain, target, objects)")
     domain = _load_referenced_domain(doc, found)
     spec = validate_document(doc, ScenarioFile, found)

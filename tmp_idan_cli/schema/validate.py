@@ -14,12 +14,10 @@ from tmp_idan_cli.errors import Problem, SchemaError
 from tmp_idan_cli.schema.andor_text import read_andor
 from tmp_idan_cli.schema.domain import Domain
 from tmp_idan_cli.schema.domain_loader import LoadedDomain, domain_from_document
+from tmp_idan_cli.schema.file_kind import guess_kind
 from tmp_idan_cli.schema.scenario import ScenarioFile
 from tmp_idan_cli.schema.scenario_loader import LoadedScenario, scenario_from_document
 from tmp_idan_cli.schema.yaml_positions import load_yaml
-
-_SCENARIO_KEYS = ("objects", "clutter", "target")
-_DOMAIN_KEYS = ("hyper_arcs", "nodes", "virtual")
 
 
 class FileKind(str, Enum):
@@ -78,11 +76,8 @@ def validate_path(path: str, format: str | None = None) -> ValidationReport:
     if kind is FileKind.ANDOR or (kind is None and path.endswith(".txt")):
         return _domain_report(FileKind.ANDOR, read_andor(path))
     doc = load_yaml(path)
-    if kind is None and isinstance(doc.data, dict):
-        if any(k in doc.data for k in _SCENARIO_KEYS):
-            kind = FileKind.SCENARIO
-        elif any(k in doc.data for k in _DOMAIN_KEYS):
-            kind = FileKind.DOMAIN
+    if kind is None and (guessed := guess_kind(doc.data)) is not None:
+        kind = FileKind(guessed)
     if kind is None:
         raise SchemaError([doc.problem((), "cannot tell whether this is a domain or a scenario: a domain "
                                        "has 'hyper_arcs', a scenario 'objects' or 'clutter'")])

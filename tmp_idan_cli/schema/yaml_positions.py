@@ -14,12 +14,23 @@ from pathlib import Path
 from typing import Any, Hashable
 
 from ruamel.yaml import YAML
-from ruamel.yaml.error import MarkedYAMLError
+from ruamel.yaml.error import MarkedYAMLError, YAMLError
+from ruamel.yaml.events import CollectionEndEvent, CollectionStartEvent
 from ruamel.yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
-from tmp_idan_cli.errors import FileMissingError, InputSyntaxError, Problem, Severity
+from tmp_idan_cli.errors import InputSyntaxError, Problem, Severity
+from tmp_idan_cli.schema.input_file import read_text
+
+__all__ = ["KeyPath", "Mark", "START", "YamlDocument", "format_path", "parse_yaml", "load_yaml",
+           "read_text", "MAX_DEPTH", "MAX_VALUES"]
 
 KeyPath = tuple[str | int, ...]
+
+# Documented limits (README, "Limits"): the shipped files nest 5 levels and hold a few hundred
+# values; without a bound, 500 levels overflow Python's stack and nine levels of ten aliases
+# ("billion laughs") expand to 10^9 values.
+MAX_DEPTH = 50
+MAX_VALUES = 100_000
 
 
 @dataclass(frozen=True)
@@ -95,22 +106,36 @@ def _mark(node: Node) -> Mark:
     return Mark(node.start_mark.line + 1, node.start_mark.column + 1)
 
 
+def _too_much(file: str, node: Node, path: KeyPath, message: str) -> InputSyntaxError:
+    return InputSyntaxError([Problem(file, *_pos(node), format_path(path), message)])
+
+
 class _Builder:
-    """Walks a composed node tree into plain data, recording positions and duplicates."""
+    """Walks a composed node tree into plain data, recording positions and duplicates.
+
+    Aliases are expanded here (the composer shares their nodes), so the count of values built is
+    what bounds an alias bomb.
+    """
 
     def __init__(self, yaml: YAML, doc: YamlDocument):
         self._constructor = yaml.constructor
         self._doc = doc
         self._active: set[int] = set()  # node ids on the current path: a recursive alias stops here
+        self._values = 0
 
     def build(self, node: Node, path: KeyPath) -> Any:
+        self._values += 1
+        if self._values > MAX_VALUES:
+            raise _too_much(self._doc.file, node, path, f"the document expands to more than {MAX_VALUES:,} "
+                            "values (aliases repeated within aliases?): the limit for an input file")
         self._doc.values.setdefault(path, _mark(node))
         if isinstance(node, ScalarNode):
             return self._scalar(node, path)
         if id(node) in self._active:
-            raise InputSyntaxError(
-                [Problem(self._doc.file, *_pos(node), format_path(path), "recursive alias")]
-            )
+            raise _too_much(self._doc.file, node, path, "recursive alias")
+        if len(path) >= MAX_DEPTH:  # the event pre-pass bounds written nesting; aliases can add more
+            raise _too_much(self._doc.file, node, path, f"nested more than {MAX_DEPTH} levels deep: the "
+                            "limit for an input file")
         self._active.add(id(node))
         try:
             if isinstance(node, SequenceNode):
@@ -124,10 +149,15 @@ class _Builder:
     def _scalar(self, node: ScalarNode, path: KeyPath) -> Any:
         try:
             return self._constructor.construct_object(node, deep=True)
-        except ValueError as exc:  # e.g. a timestamp with month 13: the resolver matched, Python refused
-            raise InputSyntaxError(
-                [Problem(self._doc.file, *_pos(node), format_path(path), f"invalid YAML value: {exc}")]
-            ) from None
+        except MarkedYAMLError:
+            raise
+        except (ValueError, KeyError, IndexError, TypeError, OverflowError, AttributeError, YAMLError) as exc:
+            # the resolver or an explicit tag matched and the constructor refused the text:
+            # a timestamp with month 13, ``!!bool maybe``, an empty ``!!float``
+            tag = str(node.tag).replace("tag:yaml.org,2002:", "!!")
+            detail = f": {exc}" if isinstance(exc, ValueError) and str(exc) else ""
+            raise _too_much(self._doc.file, node, path,
+                            f"invalid YAML value {node.value!r} for {tag}{detail}") from None
 
     def _sequence(self, node: SequenceNode, path: KeyPath) -> list[Any]:
         items = []
@@ -140,10 +170,10 @@ class _Builder:
         out: dict[Hashable, Any] = {}
         for key_node, value_node in node.value:
             if not isinstance(key_node, ScalarNode):
-                raise InputSyntaxError(
-                    [Problem(self._doc.file, *_pos(key_node), format_path(path), "a key must be a plain value")]
-                )
+                raise _too_much(self._doc.file, key_node, path, "a key must be a plain value")
             key = self._scalar(key_node, path)
+            if not isinstance(key, Hashable):
+                raise _too_much(self._doc.file, key_node, path, "a key must be a plain value")
             child = path + (key,)
             if key in out:
                 # keep the first definition and go on: every duplicate is reported, not just one
@@ -159,11 +189,31 @@ def _pos(node: Node) -> tuple[int, int]:
     return m.line, m.column
 
 
+def _check_nesting(yaml: YAML, text: str, file: str) -> None:
+    """Refuse deep nesting before composing: ruamel's composer recurses once per level."""
+    depth = 0
+    for event in yaml.parse(text):
+        if isinstance(event, CollectionStartEvent):
+            depth += 1
+            if depth > MAX_DEPTH:
+                mark = event.start_mark
+                raise InputSyntaxError([Problem(file, mark.line + 1, mark.column + 1, "",
+                                                f"nested more than {MAX_DEPTH} levels deep: the limit "
+                                                "for an input file")])
+        elif isinstance(event, CollectionEndEvent):
+            depth -= 1
+
+
 def parse_yaml(text: str, file: str) -> YamlDocument:
-    """Parse YAML text; a syntax error raises ``InputSyntaxError`` at the parser's position."""
+    """Parse YAML text; a syntax error raises ``InputSyntaxError`` at the parser's position.
+
+    Nesting deeper than ``MAX_DEPTH`` and documents expanding to more than ``MAX_VALUES`` values
+    are refused the same way, so no input can exhaust the stack or the memory.
+    """
     yaml = YAML(typ="safe", pure=True)
     doc = YamlDocument(file, None)
     try:
+        _check_nesting(YAML(typ="safe", pure=True), text, file)
         root = yaml.compose(text)
         # scalars are constructed while walking: an unknown tag (``!thing``) fails here
         doc.data = None if root is None else _Builder(yaml, doc).build(root, ())
@@ -174,24 +224,11 @@ def parse_yaml(text: str, file: str) -> YamlDocument:
         if exc.context and exc.problem:
             message = f"{exc.problem} ({exc.context})"
         raise InputSyntaxError([Problem(file, line, column, "", f"invalid YAML: {message}")]) from None
+    except YAMLError as exc:  # unmarked: e.g. the reader's own complaint about a character
+        raise InputSyntaxError([Problem(file, 1, 1, "", f"invalid YAML: {exc}")]) from None
     return doc
 
 
-def read_text(path: str, *, what: str = "file") -> str:
-    """Read a UTF-8 file; a missing or unreadable one raises ``FileMissingError``."""
-    try:
-        return Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        reason = "not found"
-    except IsADirectoryError:
-        reason = "is a directory"
-    except UnicodeDecodeError as exc:
-        raise InputSyntaxError([Problem(path, 1, 1, "", f"not UTF-8 text ({exc.reason})")]) from None
-    except OSError as exc:
-        reason = exc.strerror or "cannot be read"
-    raise FileMissingError([Problem(path, 1, 1, "", f"{what} {reason}")])
-
-
 def load_yaml(path: str) -> YamlDocument:
-    """Read and parse a YAML file, keeping positions."""
+    """Read and parse a YAML file, keeping positions (``input_file`` bounds what is read)."""
     return parse_yaml(read_text(path), path)
