@@ -84,7 +84,9 @@ def test_empty_file_is_none(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("text", "where", "words"), [
     ("a: !thing 1\n", (1, 4), "could not determine a constructor for the tag '!thing'"),
-    ("a: 2001-13-45\n", (1, 4), "invalid YAML value: month must be in 1..12"),
+    ("a: 2001-13-45\n", (1, 4), "invalid YAML value '2001-13-45' for !!timestamp: month must be in 1..12"),
+    ("a: !!bool maybe\n", (1, 4), "invalid YAML value 'maybe' for !!bool"),
+    ("a: !!float\n", (1, 4), "invalid YAML value '' for !!float"),
     ("a: 1\n---\nb: 2\n", (2, 1), "expected a single document"),
 ])
 def test_construction_errors_are_syntax_errors(text: str, where: tuple[int, int], words: str) -> None:
