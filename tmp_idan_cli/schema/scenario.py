@@ -16,7 +16,19 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 Positive = Annotated[float, Field(strict=True, gt=0, allow_inf_nan=False)]
 Fraction = Annotated[float, Field(strict=True, ge=0, le=1)]
-XY = tuple[Number, Number]
+
+# Physical ranges (README, "Limits"): a number outside them cannot describe Baxter's workspace and
+# would only fail later, in the physics (a 1e308 kg object, a table 50 m below the floor).
+# Baxter's base frame: the floor is at z ≈ -0.93 m, the arms reach about 1.2 m.
+Coordinate = Annotated[float, Field(strict=True, ge=-2.0, le=2.0, allow_inf_nan=False)]  # m
+XY = tuple[Coordinate, Coordinate]
+AreaSide = Annotated[float, Field(strict=True, gt=0, le=4.0, allow_inf_nan=False)]  # m
+SurfaceHeight = Annotated[float, Field(strict=True, ge=-0.93, le=1.0, allow_inf_nan=False)]  # m, z
+ObjectSide = Annotated[float, Field(strict=True, gt=0, le=0.5, allow_inf_nan=False)]  # m
+ObjectRadius = Annotated[float, Field(strict=True, gt=0, le=0.25, allow_inf_nan=False)]  # m
+Yaw = Annotated[float, Field(strict=True, ge=-6.3, le=6.3, allow_inf_nan=False)]  # rad, about ±2π
+Mass = Annotated[float, Field(strict=True, gt=0, le=2.3, allow_inf_nan=False)]  # kg: an arm lifts 2.3 kg
+Seed = Annotated[int, Field(strict=True, ge=0, le=2**32 - 1)]
 
 
 class _Frozen(BaseModel):
@@ -26,9 +38,11 @@ class _Frozen(BaseModel):
 class Region(_Frozen):
     """An axis-aligned horizontal rectangle at a height: the table top, the storage or goal pad."""
 
-    center: XY
-    size: tuple[Positive, Positive]
-    height: Number  # z of the top surface objects stand on
+    center: XY = Field(description="x, y of the rectangle's centre in Baxter's base frame, m "
+                       "(each in -2..2; x forward, y left)")
+    size: tuple[AreaSide, AreaSide] = Field(description="extent along x and y, m (each in 0..4)")
+    height: SurfaceHeight = Field(description="z of the top surface objects stand on, m "
+                                  "(-0.93..1; the floor is at -0.93)")
 
     @property
     def x_range(self) -> tuple[float, float]:
@@ -73,14 +87,20 @@ def usable_area(table: Region) -> tuple[tuple[float, float], tuple[float, float]
 
 
 class Limits(_Frozen):
-    depth: Annotated[int, Field(strict=True, ge=1)] = 100  # augmented graphs grown at most
-    motion_time_s: Positive = 1.0  # the paper's bound per motion query
+    """Bounds of a run: how many graphs, how long each motion query."""
+
+    depth: Annotated[int, Field(strict=True, ge=1, le=10_000)] = Field(
+        100, description="augmented graphs grown at most (1..10000)")
+    motion_time_s: Annotated[float, Field(strict=True, gt=0, le=600, allow_inf_nan=False)] = Field(
+        1.0, description="bound per motion query, s (0..600; the paper's is 1)")
     # validity checks per motion query: ends planning reproducibly (a wall-clock bound never does).
     # None: the motion planner derives it from motion_time_s (``motion/planner.py``, ~8000 checks
     # a second), so that the check budget, not the clock, ends a query.
-    motion_checks: Annotated[int, Field(strict=True, ge=2)] | None = None
+    motion_checks: Annotated[int, Field(strict=True, ge=2, le=100_000_000)] | None = Field(
+        None, description="validity checks per motion query (2..1e8); default: derived from motion_time_s")
     # re-executions of a failed trajectory before acknowledging execution_failed
-    execution_retries: Annotated[int, Field(strict=True, ge=0)] = 0
+    execution_retries: Annotated[int, Field(strict=True, ge=0, le=100)] = Field(
+        0, description="re-executions of a failed trajectory before execution_failed (0..100)")
 
 
 class Selection(str, Enum):
@@ -103,11 +123,14 @@ def _check_color(value: Any) -> Any:
 
 
 class _ObjectBase(_Frozen):
-    id: Annotated[str, Field(min_length=1)]
-    position: XY  # x, y of the footprint centre; the object stands on the table top
-    yaw: Number = 0.0  # radians about z
-    color: str | tuple[float, float, float] = "gray"
-    mass: Positive = 0.2  # kg: a friction grasp lifts 0.2 kg cylinders reliably
+    id: Annotated[str, Field(min_length=1)] = Field(description="the object's name, unique in the scenario")
+    position: XY = Field(description="x, y of the footprint centre, m (each in -2..2); the object stands "
+                         "on the table top")
+    yaw: Yaw = Field(0.0, description="rotation about z, rad (-6.3..6.3)")
+    color: str | tuple[float, float, float] = Field(
+        "gray", description=f"a name ({', '.join(NAMED_COLORS)}) or [r, g, b] in 0..1")
+    # a friction grasp lifts 0.2 kg cylinders reliably
+    mass: Mass = Field(0.2, description="kg (0..2.3, Baxter's rated payload per arm)")
 
     @field_validator("color", mode="before")
     @classmethod
@@ -120,9 +143,11 @@ class _ObjectBase(_Frozen):
 
 
 class Cylinder(_ObjectBase):
-    shape: Literal["cylinder"]
-    radius: Positive
-    height: Positive
+    """An upright cylinder."""
+
+    shape: Literal["cylinder"] = Field(description="'cylinder'")
+    radius: ObjectRadius = Field(description="m (0..0.25; graspable up to 0.02)")
+    height: ObjectSide = Field(description="m (0..0.5)")
 
     @property
     def grasp_width(self) -> float:
@@ -131,8 +156,11 @@ class Cylinder(_ObjectBase):
 
 
 class Box(_ObjectBase):
-    shape: Literal["box"]
-    size: tuple[Positive, Positive, Positive]  # sx, sy, sz before the yaw
+    """A cuboid standing on one face."""
+
+    shape: Literal["box"] = Field(description="'box'")
+    size: tuple[ObjectSide, ObjectSide, ObjectSide] = Field(
+        description="sx, sy, sz before the yaw, m (each 0..0.5; graspable if sx or sy ≤ 0.04)")
 
     @property
     def height(self) -> float:
@@ -150,37 +178,44 @@ SceneObject = Annotated[Union[Cylinder, Box], Field(discriminator="shape")]
 class Clutter(_Frozen):
     """Objects generated deterministically on the usable area; the target is drawn by the seed."""
 
-    count: Annotated[int, Field(strict=True, ge=1, le=200)]
-    seed: Annotated[int, Field(strict=True)] | None = None  # default: the scenario's seed
-    cylinders_fraction: Fraction = 0.5
-    radius: tuple[Positive, Positive] = (0.015, 0.020)  # cylinders: radius range
-    box_side: tuple[Positive, Positive] = (0.025, 0.035)  # boxes: footprint side range
-    height: tuple[Positive, Positive] = (0.10, 0.14)  # both: height range
+    count: Annotated[int, Field(strict=True, ge=1, le=200)] = Field(
+        description="objects to generate, the target included (1..200)")
+    seed: Seed | None = Field(None, description="seed of the layout (0..2^32-1); default: the scenario's seed")
+    cylinders_fraction: Fraction = Field(0.5, description="share of cylinders, the rest boxes (0..1)")
+    radius: tuple[ObjectRadius, ObjectRadius] = Field(
+        (0.015, 0.020), description="cylinders: [min, max] radius, m")
+    box_side: tuple[ObjectSide, ObjectSide] = Field(
+        (0.025, 0.035), description="boxes: [min, max] footprint side, m")
+    height: tuple[ObjectSide, ObjectSide] = Field((0.10, 0.14), description="both: [min, max] height, m")
     # gap kept between objects: 1 cm, about a finger's thickness; at 3-6 mm whole clusters were left
     # with no grasp for either hand (every object boxed in by its neighbours), which only pushing solves
-    clearance: Annotated[float, Field(strict=True, ge=0)] = 0.010
+    clearance: Annotated[float, Field(strict=True, ge=0, le=0.2, allow_inf_nan=False)] = Field(
+        0.010, description="gap kept between objects, m (0..0.2)")
     # clutter gathers around the target, as on the paper's tables: the others are drawn within
     # this distance of it, the circle widening as it fills; null spreads them over the whole table
-    spread: Positive | None = 0.06
+    spread: AreaSide | None = Field(0.06, description="radius around the target the others are drawn "
+                                    "within, m (0..4, widening as it fills); null: the whole table")
 
 
 class _ScenarioBase(_Frozen):
-    domain: str  # relative to the scenario file
-    seed: Annotated[int, Field(strict=True)] = 0
-    table: Region = DEFAULT_TABLE
-    storage: Region = DEFAULT_STORAGE
-    goal: Region = DEFAULT_GOAL
-    limits: Limits = Limits()
-    selection: Selection = Selection.PAPER
-    description: str | None = None
+    domain: str = Field(description="the domain YAML file, relative to the scenario file")
+    seed: Seed = Field(0, description="seed of the motion planner (0..2^32-1)")
+    table: Region = Field(DEFAULT_TABLE, description="the table top the objects stand on")
+    storage: Region = Field(DEFAULT_STORAGE, description="where moved objects are put")
+    goal: Region = Field(DEFAULT_GOAL, description="where the target is put")
+    limits: Limits = Field(Limits(), description="depth and motion-planning bounds")
+    selection: Selection = Field(Selection.PAPER, description="paper: the paper's cost only; "
+                                 "blockers: objects obstructing the target's grasp first")
+    description: str | None = Field(None, description="free text")
 
 
 class ScenarioFile(_ScenarioBase):
     """A scenario as written: exactly one of ``objects`` and ``clutter``."""
 
-    target: str | None = None  # required with objects; with clutter, drawn by the seed if absent
-    objects: list[SceneObject] | None = None
-    clutter: Clutter | None = None
+    target: str | None = Field(None, description="id of the object to retrieve; required with objects, "
+                               "drawn by the seed with clutter if absent")
+    objects: list[SceneObject] | None = Field(None, description="hand-placed objects (or use clutter)")
+    clutter: Clutter | None = Field(None, description="generated objects (or use objects)")
 
 
 class Scenario(_ScenarioBase):
