@@ -19,6 +19,8 @@ and a node keeps the earliest-declared of its equally cheap hyper-arcs complete 
 from __future__ import annotations
 
 import heapq
+import math
+import sys
 from dataclasses import dataclass
 from typing import Any
 
@@ -66,6 +68,7 @@ def solve(graph: AndOrGraph, goal: str | None = None) -> SolveResult:
     # Children still unsettled per hyper-arc (a child repeated in one hyper-arc counts once).
     missing = [len(set(arc.children)) for arc in arcs]
 
+    overflowed: set[int] = set()  # parents offered only a tree cost beyond float range
     heap = [(node_cost[v], v) for v in range(n) if graph.is_leaf(v)]
     heapq.heapify(heap)
     while heap:
@@ -84,7 +87,15 @@ def solve(graph: AndOrGraph, goal: str | None = None) -> SolveResult:
             p = arc.parent
             if settled[p]:
                 continue
-            total = node_cost[p] + arc.constant + sum(cost[child] for child in arc.children)
+            # fsum: exact, so equal trees tie exactly; a shared sub-tree counts once per use, so
+            # totals can double with every level and leave float range: such an offer is dropped
+            try:
+                total = math.fsum([node_cost[p], arc.constant, *(cost[child] for child in arc.children)])
+            except OverflowError:
+                total = math.inf
+            if math.isinf(total):
+                overflowed.add(p)
+                continue
             if total < offered[p] or (total == offered[p] and a < best_arc[p]):
                 offered[p] = total
                 best_arc[p] = a
@@ -93,6 +104,10 @@ def solve(graph: AndOrGraph, goal: str | None = None) -> SolveResult:
     goal_id = graph.node_ids[target]
     ignored = tuple(arc.id for arc in arcs if arc.terms)
     if not settled[target]:
+        if overflowed:
+            raise SemanticError([Problem(f"<graph {graph.name}>", 1, 1, "goal", f"'{goal_id}' has no tree "
+                                         f"cost within {sys.float_info.max:.3g}: a shared sub-tree counts "
+                                         "once per use, so its cost doubles with every level that shares it")])
         return SolveResult(False, None, (), goal_id, ignored)
     order = _execution_order(graph, target, best_arc)
     return SolveResult(True, cost[target], order, goal_id, ignored)

@@ -14,7 +14,7 @@ import re
 from dataclasses import dataclass, field
 
 from tmp_idan_cli.errors import InputSyntaxError, Problem, SemanticError, Severity
-from tmp_idan_cli.schema.domain import Domain, HyperArc, Node
+from tmp_idan_cli.schema.domain import MAX_COST, Domain, HyperArc, Node
 from tmp_idan_cli.schema.domain_checks import check_domain
 from tmp_idan_cli.schema.domain_loader import LoadedDomain
 from tmp_idan_cli.schema.domain_writer import domain_to_yaml
@@ -146,6 +146,17 @@ def parse_andor(text: str, file: str = "<string>", *, goal_required: bool = True
     return LoadedDomain(domain, file, reader.found.sorted_warnings())
 
 
+def _checked_cost(reader: _Reader, line: _Line, token: int, path: KeyPath, cost: float) -> float:
+    """The cost, or 0 after reporting a negative one or one above ``MAX_COST`` (as the YAML schema does)."""
+    if cost < 0:
+        reader.semantic(line, token, path, f"negative cost {line.tokens[token]}")
+        return 0.0
+    if cost > MAX_COST:
+        reader.semantic(line, token, path, f"cost {line.tokens[token]} is above the limit {MAX_COST:g}")
+        return 0.0
+    return cost
+
+
 def _looks_like_yaml(file: str, header: _Line) -> bool:
     first = header.tokens[0]
     return file.lower().endswith((".yaml", ".yml")) or first.endswith(":") or first in ("---", "%YAML") or (
@@ -168,9 +179,7 @@ def _read_nodes(reader: _Reader, count: int) -> dict[str, Node]:
             continue
         reader.at.marks[path] = Mark(line.number, 1)
         reader.at.marks[path + ("cost",)] = Mark(line.number, line.columns[1])
-        if cost < 0:
-            reader.semantic(line, 1, path + ("cost",), f"negative cost {line.tokens[1]}")
-            cost = 0.0
+        cost = _checked_cost(reader, line, 1, path + ("cost",), cost)
         nodes[node] = Node(cost=cost)
     return nodes
 
@@ -206,9 +215,7 @@ def _read_arcs(reader: _Reader, nodes: dict[str, Node]) -> dict[str, HyperArc]:
             reader.at.marks[path + ("children", i)] = Mark(child_line, 1)
         if parent not in nodes:
             reader.semantic(line, 2, path + ("parent",), f"unknown node '{parent}'")
-        if cost < 0:
-            reader.semantic(line, 3, path + ("cost",), f"negative cost {line.tokens[3]}")
-            cost = 0.0
+        cost = _checked_cost(reader, line, 3, path + ("cost",), cost)
         if name.endswith("_human"):
             reader.warn(line.number, 1, f"hyper-arc '{name}' is meant for a human operator; "
                          "it is kept as an ordinary hyper-arc", format_path(path))

@@ -69,8 +69,13 @@ class Place(str, Enum):
     GOAL = "goal"
 
 
-# strict: a YAML ``true`` or ``"1"`` is a mistake, not the number 1 (ints are still accepted)
-NonNegative = Annotated[float, Field(ge=0, strict=True)]
+# The largest cost or weight a domain may give (README, "Limits"): far above any real cost, and low
+# enough that the sum of a million of them stays exact to a unit, never near float overflow.
+MAX_COST = 1e12
+
+# strict: a YAML ``true`` or ``"1"`` is a mistake, not the number 1 (ints are still accepted);
+# .inf, .nan and 1e400 (read as inf) are refused: a cost must be a finite number
+NonNegative = Annotated[float, Field(ge=0, le=MAX_COST, strict=True, allow_inf_nan=False)]
 
 
 class Action(_Frozen):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import click
 
 from tmp_idan_cli.cli.commands.graph_input import echo_warnings, format_option, load_graph_file
@@ -35,7 +37,10 @@ def solve(graph_file: str, goal: str | None, file_format: str, as_json: bool) ->
     graph = AndOrGraph.from_domain(loaded.domain)
     if goal is not None and goal not in graph.node_index:
         raise SemanticError([Problem(graph_file, 1, 1, "", f"--goal: unknown node '{goal}'")])
-    result = solve_graph(graph, goal)
+    try:
+        result = solve_graph(graph, goal)
+    except SemanticError as error:  # the solver knows the graph, not the file it came from
+        raise SemanticError([replace(p, file=graph_file) for p in error.problems]) from None
     if as_json:
         echo_json(
             {
