@@ -1,18 +1,24 @@
 """CLI layer: the one place where exceptions become messages and exit codes.
 
 Library code raises; only this boundary exits.  Input errors print every problem and exit 2 with
-no traceback, Ctrl-C exits 130, anything unexpected is reported briefly with a pointer to --debug.
+no traceback, Ctrl-C exits 130 and SIGTERM 143 (``interrupts``), anything unexpected is reported
+briefly, its traceback written to a log file the message names (so a long run need not be
+repeated with --debug to report the bug).
 """
 
 from __future__ import annotations
 
 import os
 import sys
+import tempfile
+import time
+import traceback
 from enum import IntEnum
 from typing import Any
 
 import click
 
+from tmp_idan_cli.cli.interrupts import Terminated, exit_status, sigterm_as_interrupt
 from tmp_idan_cli.errors import InputError, TmpIdanError
 
 
@@ -21,7 +27,8 @@ class ExitCode(IntEnum):
     NOT_SOLVED = 1
     BAD_INPUT = 2
     INTERNAL_ERROR = 3
-    INTERRUPTED = 130
+    INTERRUPTED = 130  # Ctrl-C: 128 + SIGINT
+    TERMINATED = 143  # SIGTERM: 128 + SIGTERM
 
 
 def debug_enabled(ctx: click.Context | None = None) -> bool:
@@ -60,16 +67,17 @@ class BoundaryGroup(click.Group):
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
-            return super().invoke(ctx)
+            with sigterm_as_interrupt():
+                return super().invoke(ctx)
         except InputError as error:
             print_problems(error)
             ctx.exit(ExitCode.BAD_INPUT)
         except TmpIdanError as error:  # deliberate, not about a file: a request that cannot be met here
             click.echo(f"tmp-idan: {error}", err=True)
             ctx.exit(ExitCode.BAD_INPUT)
-        except KeyboardInterrupt:
-            click.echo("tmp-idan: interrupted", err=True)
-            ctx.exit(ExitCode.INTERRUPTED)
+        except KeyboardInterrupt as error:
+            click.echo(f"tmp-idan: {'terminated' if isinstance(error, Terminated) else 'interrupted'}", err=True)
+            ctx.exit(exit_status(error))
         except BrokenPipeError:
             # the reader went away (`| head`): not a failure of ours; keep Python from complaining
             # again when it flushes stdout at exit
@@ -80,14 +88,38 @@ class BoundaryGroup(click.Group):
         except Exception as error:  # the boundary: anything else is a bug to report
             if debug_enabled(ctx):
                 raise
-            click.echo(
-                f"tmp-idan: internal error: {type(error).__name__}: {error}\n"
-                "This is a bug. Re-run with --debug to see the traceback and report it.",
-                err=True,
-            )
+            log = write_error_log(error, sys.argv)
+            where = (f"The traceback is in {log}: please report the bug with that file." if log else
+                     "Re-run with --debug to see the traceback and report it.")
+            click.echo(f"tmp-idan: internal error: {type(error).__name__}: {_first_line(error)}\n"
+                       f"This is a bug. {where}", err=True)
             ctx.exit(ExitCode.INTERNAL_ERROR)
 
 
-def exit_with(code: ExitCode) -> None:
-    """End the current command with an exit code."""
+def _first_line(error: BaseException) -> str:
+    text = str(error).strip().splitlines()
+    return text[0][:300] if text else ""
+
+
+def write_error_log(error: BaseException, argv: list[str]) -> str | None:
+    """Write the traceback and the command line to a new file in the temporary folder; its path.
+
+    None if no file can be written there: the message then points to --debug instead.
+    """
+    from tmp_idan_cli import __version__
+
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    text = (f"tmp-idan {__version__}, Python {sys.version.split()[0]}\ncommand: {' '.join(argv)}\n\n"
+            + "".join(traceback.format_exception(type(error), error, error.__traceback__)))
+    try:
+        fd, name = tempfile.mkstemp(prefix=f"tmp-idan-error-{stamp}-", suffix=".log")
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+    except OSError:
+        return None
+    return name
+
+
+def exit_with(code: int) -> None:
+    """End the current command with an exit code (an ``ExitCode`` or 128 + a signal)."""
     click.get_current_context().exit(int(code))

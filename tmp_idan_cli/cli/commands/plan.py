@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import threading
 from typing import Any, Callable
 
 import click
 
 from tmp_idan_cli.cli.error_boundary import ExitCode, debug_enabled, debug_option, exit_with
+from tmp_idan_cli.cli.interrupts import Cancel, exit_status, stop_on_signals, stopping_notice
 from tmp_idan_cli.cli.output import console, echo_json, progress_console
 from tmp_idan_cli.motion.planners import DEFAULT_PLANNER, PLANNERS
 
@@ -41,17 +41,7 @@ def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
     return f
 
 
-class _Cancel:
-    """Ctrl-C sets a flag the planner polls between tasks (OMPL's solve() cannot be interrupted)."""
-
-    def __init__(self) -> None:
-        self.flag = threading.Event()
-
-    def __call__(self) -> bool:
-        return self.flag.is_set()
-
-
-def _execute(scenario_file: str, options: Any, observer: Any, cancel: _Cancel) -> Any:
+def _execute(scenario_file: str, options: Any, observer: Any, cancel: Cancel) -> Any:
     from tmp_idan_cli.planning import plan_scenario
     from tmp_idan_cli.schema.scenario_loader import load_scenario
     from tmp_idan_cli.trace.progress import LiveProgress
@@ -63,25 +53,8 @@ def _execute(scenario_file: str, options: Any, observer: Any, cancel: _Cancel) -
         click.echo(str(warning), err=True)
     if isinstance(observer, LiveProgress):  # show the limit in force, the file's unless overridden
         observer.depth_limit = options.depth_limit or loaded.scenario.limits.depth
-    import signal
-
-    previous = signal.getsignal(signal.SIGINT)
-
-    def on_sigint(signum: int, frame: Any) -> None:
-        if cancel.flag.is_set():  # a second Ctrl-C: stop at once
-            signal.signal(signal.SIGINT, previous)
-            raise KeyboardInterrupt
-        cancel.flag.set()
-        click.echo("\ntmp-idan: stopping after the current motion query (Ctrl-C again to abort)", err=True)
-
-    in_main_thread = threading.current_thread() is threading.main_thread()
-    if in_main_thread:
-        signal.signal(signal.SIGINT, on_sigint)
-    try:
+    with stop_on_signals(cancel, stopping_notice):  # Ctrl-C and SIGTERM: finish the report, then exit
         return plan_scenario(loaded, options, observer=observer, cancel=cancel)
-    finally:
-        if in_main_thread:
-            signal.signal(signal.SIGINT, previous)
 
 
 def _finish(report: Any, as_json: bool, render: bool) -> None:
@@ -94,7 +67,7 @@ def _finish(report: Any, as_json: bool, render: bool) -> None:
         render_summary(console(), report)
     status = report.result.status
     if status is PlanStatus.INTERRUPTED:
-        exit_with(ExitCode.INTERRUPTED)
+        exit_with(exit_status())
     if not report.result.solved:
         exit_with(ExitCode.NOT_SOLVED)
 
@@ -110,7 +83,7 @@ def _run(options: dict[str, Any], *, traced: bool) -> None:
     if not PLANNERS[plan_options.planner].reproducible:
         click.echo(f"tmp-idan: warning: {plan_options.planner} depends on thread timing; the same seed "
                    "may not give the same plan (RRTConnect does)", err=True)
-    cancel = _Cancel()
+    cancel = Cancel()
     if traced:
         observer = None if as_json else TraceRenderer(console())
         report = _execute(scenario_file, plan_options, observer, cancel)
