@@ -4,6 +4,7 @@ schema, --version, --help) and the error boundary's exit codes."""
 from __future__ import annotations
 
 import json
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -148,18 +149,28 @@ def test_schema_prints_json_schema(run, kind: str) -> None:  # type: ignore[no-u
     assert "properties" in schema or "anyOf" in schema or "oneOf" in schema
 
 
-def test_unexpected_error_is_reported_without_traceback(run, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
+def test_unexpected_error_is_reported_without_traceback(run, monkeypatch: pytest.MonkeyPatch,  # type: ignore[no-untyped-def]
+                                                         tmp_path: Path) -> None:
     import tmp_idan_cli.schema.validate as validate_module
 
     def broken(*_args: object, **_kwargs: object) -> None:
         raise RuntimeError("boom")
 
     monkeypatch.setattr(validate_module, "validate_path", broken)
-    result = run("validate", "domains/pick-place.yaml")
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    tempfile.tempdir = None  # gettempdir() caches its answer
+    try:
+        result = run("validate", "domains/pick-place.yaml")
+    finally:
+        tempfile.tempdir = None
     assert result.exit_code == 3
     assert "internal error: RuntimeError: boom" in result.stderr
-    assert "--debug" in result.stderr
     assert "Traceback" not in result.output
+    # the traceback went to a log file the message names, so the run need not be repeated
+    (log,) = tmp_path.glob("tmp-idan-error-*.log")
+    assert f"The traceback is in {log}" in result.stderr
+    text = log.read_text()
+    assert "Traceback" in text and "RuntimeError: boom" in text and "in broken" in text
 
 
 def test_debug_shows_the_traceback(run, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
