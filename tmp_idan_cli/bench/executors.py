@@ -11,32 +11,65 @@ aside.  Registry: ``EXECUTORS`` (name → function), which feeds the CLI's ``--e
 * ``dask``: ``distributed.Client`` on ``--scheduler ADDRESS``, or on a ``LocalCluster`` of
   ``--workers`` single-threaded worker processes when no address is given.  A remote cluster's
   workers must have tmp-idan installed; their peak memory is the worker process's peak so far.
+
+On Ctrl-C (or SIGTERM) the sweep must end within a couple of seconds keeping the rows it has:
+local workers ignore SIGINT (the terminal sends it to the whole process group) and are terminated
+by the parent, which would otherwise wait for their runs to end; a Dask client closes with short
+timeouts.
 """
 
 from __future__ import annotations
 
 import multiprocessing
+import signal
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any, Callable, Iterator, Sequence
 
 from tmp_idan_cli.bench.runs import RunSpec
 from tmp_idan_cli.bench.worker import execute_run
+from tmp_idan_cli.errors import TmpIdanError
 
 Finished = Iterator[tuple[RunSpec, dict[str, Any]]]
+# seconds to reach a Dask scheduler, and to close a client or cluster when the sweep ends
+DASK_CONNECT_TIMEOUT_S = 5
+DASK_CLOSE_TIMEOUT_S = 2
+
+
+def _ignore_sigint() -> None:
+    """In a worker: the parent decides what Ctrl-C means (it terminates the worker)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _stop(pool: ProcessPoolExecutor) -> None:
+    """Drop the queued runs and end the running ones now, not when they finish."""
+    # the pool has no public way to stop a running task; its processes (taken before shutdown
+    # forgets them) are ours to end
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        if process.is_alive():
+            process.terminate()
+    for process in processes:
+        process.join(timeout=1)
 
 
 def run_in_processes(specs: Sequence[RunSpec], workers: int = 1, scheduler: str | None = None) -> Finished:
     context = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1)
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1,
+                               initializer=_ignore_sigint)
+    finished = False
     try:
         pending = {pool.submit(execute_run, spec): spec for spec in specs}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for future in done:
                 yield pending.pop(future), future.result()
+        finished = True
     finally:
-        # On Ctrl-C or an abandoned generator: drop the queued runs, let the running ones end.
-        pool.shutdown(wait=False, cancel_futures=True)
+        if finished:
+            pool.shutdown(wait=True)
+        else:  # Ctrl-C, SIGTERM or an abandoned generator
+            _stop(pool)
 
 
 def run_on_dask(specs: Sequence[RunSpec], workers: int = 1, scheduler: str | None = None) -> Finished:
@@ -47,16 +80,22 @@ def run_on_dask(specs: Sequence[RunSpec], workers: int = 1, scheduler: str | Non
         # Single-threaded workers: one run at a time per process, as the geometry timer assumes.
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None, silence_logs=40)
-    client = Client(scheduler if scheduler is not None else cluster)
+    try:
+        client = Client(scheduler if scheduler is not None else cluster, timeout=DASK_CONNECT_TIMEOUT_S)
+    except (OSError, TimeoutError) as error:  # not a bug of ours: the address is wrong or the host down
+        if cluster is not None:
+            cluster.close(timeout=DASK_CLOSE_TIMEOUT_S)
+        raise TmpIdanError(f"cannot reach the Dask scheduler at {scheduler or 'the local cluster'} within "
+                           f"{DASK_CONNECT_TIMEOUT_S} s ({type(error).__name__}): check --scheduler") from None
     try:
         # pure=False: two runs with equal specs are still two runs (a resumed sweep never has them).
         futures = {client.submit(execute_run, spec, pure=False): spec for spec in specs}
         for future in as_completed(futures):
             yield futures[future], future.result()
     finally:
-        client.close()
+        client.close(timeout=DASK_CLOSE_TIMEOUT_S)
         if cluster is not None:
-            cluster.close()
+            cluster.close(timeout=DASK_CLOSE_TIMEOUT_S)
 
 
 EXECUTORS: dict[str, Callable[..., Finished]] = {

@@ -68,8 +68,9 @@ def load_run_scenario(spec: RunSpec) -> LoadedScenario:
 
     loaded = load_scenario(str(base_file(spec.objects, spec.scenarios_dir)))
     base = loaded.scenario
-    clutter = (base.clutter or Clutter(count=spec.objects)).model_copy(update={"count": spec.objects,
-                                                                               "seed": spec.seed})
+    # validated, not model_copy'd: a count beyond the generator's limit is refused here, by the schema
+    clutter = Clutter.model_validate({**(base.clutter or Clutter(count=spec.objects)).model_dump(),
+                                      "count": spec.objects, "seed": spec.seed})
     # The generator raises TableFull for an impossible count; the sweep reports that run as failed.
     generated = generate_clutter(clutter, spec.seed, base.table)
     scenario = base.model_copy(update={

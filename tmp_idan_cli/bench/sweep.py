@@ -12,8 +12,9 @@ from pathlib import Path
 from typing import Any, Callable, Protocol, Sequence
 
 from tmp_idan_cli.bench.executors import EXECUTORS
-from tmp_idan_cli.bench.runs import RunSpec, sweep_runs
+from tmp_idan_cli.bench.runs import RunSpec, load_run_scenario, sweep_runs
 from tmp_idan_cli.bench.store import RowStore
+from tmp_idan_cli.errors import InputError, TmpIdanError
 
 
 class SweepProgress(Protocol):
@@ -53,11 +54,36 @@ def plan_sweep(options: SweepOptions, store: RowStore) -> tuple[list[RunSpec], i
     return todo, len(specs) - len(todo)
 
 
+def check_runs(specs: Sequence[RunSpec]) -> None:
+    """Build every run's scenario before any run starts: an impossible one is the user's to fix.
+
+    Schema-level work only (a few ms a scenario): a count the generator refuses or a table too
+    full for a seed raises ``TmpIdanError`` now, not as an ``error`` row after an hour of runs.
+    """
+    from pydantic import ValidationError
+
+    from tmp_idan_cli.schema.clutter import TableFull
+
+    for spec in specs:
+        try:
+            load_run_scenario(spec)
+        except TableFull as full:
+            raise TmpIdanError(f"--objects {spec.objects}: the table cannot hold {full.count} objects "
+                               f"(placed {full.placed} for run {spec.run}): use fewer objects") from None
+        except ValidationError as error:
+            reason = error.errors()[0].get("msg", "invalid")
+            raise TmpIdanError(f"--objects {spec.objects}: {reason}") from None
+        except InputError as error:  # a shipped scenario file made invalid
+            raise TmpIdanError(str(error)) from None
+
+
 def run_sweep(options: SweepOptions, progress: SweepProgress | None = None,
               executor: Callable[..., Any] | None = None) -> SweepResult:
+    """Open the output folder and check every run first, then execute and store them as they finish."""
     started = time.perf_counter()
     store = RowStore(options.out)
     todo, skipped = plan_sweep(options, store)
+    check_runs(todo)
     if progress is not None:
         progress.start(len(todo), skipped)
     run = executor or EXECUTORS[options.executor]

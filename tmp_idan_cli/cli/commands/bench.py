@@ -9,9 +9,12 @@ import click
 
 from tmp_idan_cli.cli.error_boundary import debug_option
 from tmp_idan_cli.cli.output import console
+from tmp_idan_cli.task_planner.selection import STRATEGIES
 
-_SELECTIONS = ("paper", "blockers")
+# the selection registry feeds the choices; "both" compares every strategy on the same scenarios
+_SELECTIONS = tuple(STRATEGIES)
 _DEFAULT_OBJECTS = "4,8,15,20,30,42,49,64"  # Table II's counts (bench/runs.py: TABLE_II_OBJECTS)
+_MAX_OBJECTS = 200  # the clutter generator's limit (schema/scenario.py: Clutter.count)
 
 
 def _ints(ctx: click.Context, param: click.Parameter, value: str) -> tuple[int, ...]:
@@ -21,15 +24,20 @@ def _ints(ctx: click.Context, param: click.Parameter, value: str) -> tuple[int, 
         raise click.BadParameter("expected object counts separated by commas, e.g. 4,8,15") from None
     if not counts or any(n < 1 for n in counts):
         raise click.BadParameter("expected positive object counts, e.g. 4,8,15")
+    if any(n > _MAX_OBJECTS for n in counts):
+        raise click.BadParameter(f"at most {_MAX_OBJECTS} objects per scenario (the clutter generator's limit)")
     return tuple(dict.fromkeys(counts))
 
 
 def _selections(ctx: click.Context, param: click.Parameter, value: str) -> tuple[str, ...]:
-    names = _SELECTIONS if value == "both" else tuple(v.strip() for v in value.split(",") if v.strip())
-    unknown = [n for n in names if n not in _SELECTIONS]
-    if unknown or not names:
-        raise click.BadParameter(f"expected {', '.join(_SELECTIONS)}, a comma list of them, or 'both'")
-    return tuple(dict.fromkeys(names))
+    return _SELECTIONS if value == "both" else (value,)
+
+
+def _reject_empty(ctx: click.Context, param: click.Parameter, value: str) -> Path:
+    # click turns "" into Path("."): the current folder, which the user did not name
+    if not value.strip():
+        raise click.BadParameter("expected a folder for the results, not an empty name")
+    return Path(value)
 
 
 class _Progress:
@@ -55,19 +63,20 @@ class _Progress:
 @click.command()
 @click.option("--objects", default=_DEFAULT_OBJECTS, show_default=True, callback=_ints,
               help="Object counts to sweep, comma-separated (Table II's by default).")
-@click.option("--runs", type=click.IntRange(1), default=3, show_default=True,
+@click.option("--runs", type=click.IntRange(1, 1000), default=3, show_default=True,
               help="Runs per object count; each run has its own seed, hence its own target location.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Base seed: a run's seed derives from it, "
               "the object count and the run index.")
-@click.option("--selection", default="paper", show_default=True, callback=_selections,
-              help="Object choice: paper, blockers, or 'both' to compare them on the same scenarios.")
-@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=Path("bench-out"),
+@click.option("--selection", type=click.Choice([*_SELECTIONS, "both"]), default="paper", show_default=True,
+              callback=_selections, help="Object choice (as plan's --selection), or 'both' to compare them "
+              "on the same scenarios.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default="bench-out", callback=_reject_empty,
               show_default=True, help="Directory for runs.csv, runs.json and the plots; a re-run resumes it.")
 @click.option("--pddl/--no-pddl", default=True, show_default=True,
               help="Also solve each scenario with Fast Downward, replanning after every action.")
 @click.option("--pddl-depth", type=click.IntRange(0, 3), default=1, show_default=True,
               help="Levels of blocking relations asked of the geometry for the PDDL problem.")
-@click.option("--workers", type=click.IntRange(1), default=1, show_default=True, help="Runs in parallel.")
+@click.option("--workers", type=click.IntRange(1, 256), default=1, show_default=True, help="Runs in parallel.")
 @click.option("--executor", type=click.Choice(["process", "dask"]), default="process", show_default=True,
               help="Local worker processes, or a Dask distributed cluster.")
 @click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address (default: a LocalCluster).")
@@ -102,7 +111,7 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
     try:
         with Progress(*columns, console=progress_console()) as live:
             result = run_sweep(options, _Progress(live))
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # Ctrl-C or SIGTERM (cli/interrupts.py): the workers are stopped already
         click.echo(f"tmp-idan: sweep interrupted; finished runs are kept in {out_dir}/runs.json — "
                    "run the same command again to resume", err=True)
         raise
