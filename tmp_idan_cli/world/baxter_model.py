@@ -5,11 +5,13 @@ from __future__ import annotations
 import hashlib
 import os
 import re
+import tempfile
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib.metadata import PackageNotFoundError, distribution
 from pathlib import Path
 
+from tmp_idan_cli.errors import TmpIdanError
 from tmp_idan_cli.schema.domain import Arm
 
 _PACKAGE_PREFIX = "package://example-robot-data/robots/baxter_description/"
@@ -57,11 +59,42 @@ def description_dir() -> Path:
     return path
 
 
+def _writable_folder(path: Path) -> bool:
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=path):
+            pass
+    except (OSError, RuntimeError):  # RuntimeError: Path.home() without a home
+        return False
+    return True
+
+
+@lru_cache(maxsize=1)
 def cache_dir() -> Path:
+    """Where the generated URDF copy lives: ``$TMP_IDAN_CACHE``, else ``~/.cache/tmp-idan``.
+
+    An unusable home (unset, read-only, not a folder) falls back to a folder in the temporary
+    directory; an unusable ``TMP_IDAN_CACHE`` is the user's explicit choice, so it is refused
+    with what to set instead of being silently replaced.
+    """
     root = os.environ.get("TMP_IDAN_CACHE")
-    path = Path(root) if root else Path.home() / ".cache" / "tmp-idan"
-    path.mkdir(parents=True, exist_ok=True)
-    return path
+    if root:
+        path = Path(root)
+        if not _writable_folder(path):
+            raise TmpIdanError(f"TMP_IDAN_CACHE={root} is not a writable folder: set it to one, or unset it "
+                               "to use ~/.cache/tmp-idan")
+        return path
+    try:
+        home_cache = Path.home() / ".cache" / "tmp-idan"
+    except RuntimeError:  # no HOME and no password entry
+        home_cache = None
+    if home_cache is not None and _writable_folder(home_cache):
+        return home_cache
+    fallback = Path(tempfile.gettempdir()) / f"tmp-idan-cache-{os.getuid() if hasattr(os, 'getuid') else 0}"
+    if not _writable_folder(fallback):
+        raise TmpIdanError(f"no writable cache folder ({home_cache} and {fallback} are not): set "
+                           "TMP_IDAN_CACHE to a writable folder")
+    return fallback
 
 
 @lru_cache(maxsize=1)
@@ -79,8 +112,13 @@ def urdf_path() -> Path:
     if not out.is_file():
         fixed = text.replace(_PACKAGE_PREFIX, str(description_dir()) + "/")
         tmp = out.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(fixed)
-        tmp.replace(out)
+        try:
+            tmp.write_text(fixed)
+            tmp.replace(out)
+        except OSError as error:  # a full disk: the user's to fix, and to be told where
+            tmp.unlink(missing_ok=True)
+            raise TmpIdanError(f"cannot write {out}: {error.strerror} (set TMP_IDAN_CACHE to another "
+                               "folder)") from None
     return out
 
 
