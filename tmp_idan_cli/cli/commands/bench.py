@@ -33,6 +33,19 @@ def _selections(ctx: click.Context, param: click.Parameter, value: str) -> tuple
     return _SELECTIONS if value == "both" else (value,)
 
 
+def _require_bench_extra(pddl: bool, executor: str) -> None:
+    """Fast Downward and Dask come with the ``bench`` extra; say so before any run, not after one."""
+    import importlib.util
+
+    needed = [(pddl, "unified_planning", "the Fast Downward baseline", "--no-pddl"),
+              (pddl, "up_fast_downward", "the Fast Downward baseline", "--no-pddl"),
+              (executor == "dask", "distributed", "--executor dask", "--executor process")]
+    for wanted, module, what, instead in needed:
+        if wanted and importlib.util.find_spec(module) is None:
+            raise click.UsageError(f"{what} needs the 'bench' extra ({module} is not installed): "
+                                   f"pip install -e '.[bench]', or use {instead}")
+
+
 def _reject_empty(ctx: click.Context, param: click.Parameter, value: str) -> Path:
     # click turns "" into Path("."): the current folder, which the user did not name
     if not value.strip():
@@ -106,6 +119,7 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
 
     if scheduler is not None and executor != "dask":
         raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
+    _require_bench_extra(pddl, executor)
     options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     try:
