@@ -49,11 +49,12 @@ def cli() -> None:
     \b
     Examples:
       tmp-idan validate domains/*.yaml scenarios/*.yaml
-      tmp-idan solve ../shared/andor-graphs/tmp-benchmark-hanoi.txt
+      tmp-idan solve domains/andor/tmp-benchmark-hanoi.txt
       tmp-idan plan scenarios/clutter-8.yaml
       tmp-idan trace scenarios/clutter-4.yaml --depth-limit 5
 
-    Exit status: 0 done, 1 not solved, 2 bad input, 3 internal error (a bug), 130 interrupted.
+    Exit status: 0 done, 1 not solved, 2 bad input, 3 internal error (a bug), 130 interrupted
+    (Ctrl-C), 143 terminated (SIGTERM).
     """
 
 

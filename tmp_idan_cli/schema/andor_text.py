@@ -1,4 +1,4 @@
-"""Schema layer: the authors' ANDOR text format (``/work/shared/andor-graphs``) → a static ``Domain``.
+"""Schema layer: the authors' ANDOR text format (examples: ``domains/andor/``) → a static ``Domain``.
 
 Format: ``NAME NODE_COUNT GOAL`` on line 1, ``NODE COST`` lines, then hyper-arc blocks
 ``HYPERARC K PARENT COST -`` followed by K child lines.  A structural error (wrong counts, a

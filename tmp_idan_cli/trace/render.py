@@ -22,6 +22,10 @@ def _ms(seconds: float) -> str:
     return f"{seconds * 1000:.1f} ms"
 
 
+# the candidates listed on a "feasible" line stop at about this many characters
+FEASIBLE_LINE_CHARS = 100
+
+
 class TraceRenderer:
     """An observer for ``run_plan`` that prints each event as it happens (``tmp-idan trace``)."""
 
@@ -47,10 +51,16 @@ class TraceRenderer:
 
     def _on_FeasibleStates(self, e: ev.FeasibleStates) -> None:
         ranked = sorted(e.candidates, key=lambda c: c.cost)
-        shown = ", ".join(f"{candidate_label(c)} {c.cost:.3f}" for c in ranked[: self.max_candidates])
-        more = len(ranked) - self.max_candidates
+        labels: list[str] = []
+        for c in ranked[: self.max_candidates]:
+            label = f"{candidate_label(c)} {c.cost:.3f}"
+            # the cheapest few fit one readable line; the rest are counted (--json has them all)
+            if labels and sum(len(x) + 2 for x in labels) + len(label) > FEASIBLE_LINE_CHARS:
+                break
+            labels.append(label)
+        more = len(ranked) - len(labels)
         tail = f", … {more} more" if more > 0 else ""
-        self._print(f"feasible ({len(ranked)}): {shown or 'none'}{tail}", 1)
+        self._print(f"feasible ({len(ranked)}): {', '.join(labels) or 'none'}{tail}", 1)
 
     def _on_StateChosen(self, e: ev.StateChosen) -> None:
         self._print(f"[bold]chosen[/] {candidate_label(e.candidate)}  cost {e.cost:.3f}  ({e.strategy})", 1)

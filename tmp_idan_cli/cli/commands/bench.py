@@ -104,11 +104,14 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
     resumes it. Prints Table II beside the paper's values, Table I per graph, the Fast Downward
     baseline and the targets, and writes Fig. 3's histograms and the TP-vs-depth fit as PNG.
 
+    Runs go to local worker processes, or to Dask: a LocalCluster, or an existing cluster with
+    --scheduler tcp://HOST:8786 (its workers need tmp-idan installed).
+
     \b
     Examples:
       tmp-idan bench --objects 4,8,15 --runs 1 --out bench-small
       tmp-idan bench --selection both --workers 2
-      tmp-idan bench --executor dask --scheduler tcp://scheduler-host:8786
+      tmp-idan bench --executor dask --workers 2 --objects 4,8 --runs 1 --out bench-dask
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 

@@ -36,13 +36,18 @@ def bench_engine(repeats: int, objects: int, as_json: bool) -> None:
         echo_json(result.to_json())
         return
     grow = Table(title=f"grow one augmented graph + NextOptimalState ({result.domain}, {objects} objects)",
-                 title_justify="left")
+                 title_justify="left", caption_justify="left",
+                 caption="per-object: the scene answers one cost or reachability query per object; column: "
+                 "one query per cost term for all objects at once, as a vectorized knowledge base would. "
+                 "candidates: feasible states scored per graph.")
     for column in ("scene", "median (ms)", "p95 (ms)", "candidates"):
         grow.add_column(column, justify="right")
     for g in result.grow:
         grow.add_row(g.scene, f"{g.median_ms:.4f}", f"{g.p95_ms:.4f}", str(g.candidates))
     out.print(grow)
-    memory = Table(title="memory", title_justify="left")
+    memory = Table(title="memory", title_justify="left", caption_justify="left",
+                   caption="structure: the compiled AND/OR graph; one more graph: what each further "
+                   "augmented graph of the network adds.")
     for column in ("nodes", "structure (B/node)", "one more graph (B/node)"):
         memory.add_column(column, justify="right")
     for m in result.memory:

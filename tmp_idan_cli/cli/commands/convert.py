@@ -25,7 +25,7 @@ def convert(andor_file: str, output: str | None) -> None:
 
     \b
     Example:
-      tmp-idan convert ../shared/andor-graphs/tmp-idan-clutter.txt -o clutter.yaml
+      tmp-idan convert domains/andor/tmp-idan-clutter.txt -o clutter.yaml
     """
     from tmp_idan_cli.schema.andor_text import domain_to_yaml, read_andor
 

@@ -26,7 +26,7 @@ def solve(graph_file: str, goal: str | None, file_format: str, as_json: bool) ->
 
     \b
     Example:
-      tmp-idan solve ../shared/andor-graphs/tmp-benchmark-hanoi.txt --json
+      tmp-idan solve domains/andor/tmp-benchmark-hanoi.txt --json
     """
     from tmp_idan_cli.andor.graph import AndOrGraph
     from tmp_idan_cli.andor.solve import solve as solve_graph

@@ -10,12 +10,16 @@ from tmp_idan_cli.cli.error_boundary import ExitCode, debug_option, exit_with
 from tmp_idan_cli.cli.output import echo_json
 
 
+def _count(n: int, one: str, many: str | None = None) -> str:
+    return f"{n} {one if n == 1 else (many or one + 's')}"
+
+
 def _summary_line(report: Any) -> str:
     s = report.summary
     if report.kind.value == "scenario":
         return (
-            f"{report.path}: ok — scenario {report.name}: {s['objects']} objects "
-            f"({s['cylinders']} cylinders, {s['boxes']} boxes), target {s['target']}"
+            f"{report.path}: ok — scenario {report.name}: {_count(s['objects'], 'object')} "
+            f"({_count(s['cylinders'], 'cylinder')}, {_count(s['boxes'], 'box', 'boxes')}), target {s['target']}"
         )
     terminals = ", ".join(f"{n} ({kind})" for n, kind in s["terminals"].items()) or "none"
     what = "ANDOR graph" if report.kind.value == "andor" else "domain"
