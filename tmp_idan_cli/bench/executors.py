@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import multiprocessing
 import signal
+import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any, Callable, Iterator, Sequence
 
@@ -33,6 +34,7 @@ Finished = Iterator[tuple[RunSpec, dict[str, Any]]]
 # seconds to reach a Dask scheduler, and to close a client or cluster when the sweep ends
 DASK_CONNECT_TIMEOUT_S = 5
 DASK_CLOSE_TIMEOUT_S = 2
+STOP_TIMEOUT_S = 1.5  # to stop local workers on Ctrl-C
 
 
 def _ignore_sigint() -> None:
@@ -41,16 +43,26 @@ def _ignore_sigint() -> None:
 
 
 def _stop(pool: ProcessPoolExecutor) -> None:
-    """Drop the queued runs and end the running ones now, not when they finish."""
-    # the pool has no public way to stop a running task; its processes (taken before shutdown
-    # forgets them) are ours to end
-    processes = list((getattr(pool, "_processes", None) or {}).values())
+    """Drop the queued runs and end the running ones now, not when they finish.
+
+    The pool has no public way to stop a running task, and its manager thread (which the
+    interpreter joins at exit) may still be replacing a finished worker: its processes are
+    terminated until that thread has ended, for at most ``STOP_TIMEOUT_S``.
+    """
+    manager = getattr(pool, "_executor_manager_thread", None)
+    processes = dict(getattr(pool, "_processes", None) or {})
     pool.shutdown(wait=False, cancel_futures=True)
-    for process in processes:
-        if process.is_alive():
-            process.terminate()
-    for process in processes:
-        process.join(timeout=1)
+    deadline = time.monotonic() + STOP_TIMEOUT_S
+    while True:
+        processes.update(getattr(manager, "processes", None) or {})
+        for process in processes.values():
+            if process.is_alive():
+                process.terminate()
+        if manager is None or not manager.is_alive() or time.monotonic() > deadline:
+            break
+        manager.join(timeout=0.05)
+    for process in processes.values():
+        process.join(timeout=0.2)
 
 
 def run_in_processes(specs: Sequence[RunSpec], workers: int = 1, scheduler: str | None = None) -> Finished:
