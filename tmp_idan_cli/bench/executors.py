@@ -23,8 +23,8 @@ from __future__ import annotations
 import multiprocessing
 import signal
 import time
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from typing import Any, Callable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from typing import Any, Callable, Iterable, Iterator, Sequence
 
 from tmp_idan_cli.bench.runs import RunSpec
 from tmp_idan_cli.bench.worker import execute_run
@@ -42,25 +42,28 @@ def _ignore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def _stop(pool: ProcessPoolExecutor) -> None:
+def _stop(pool: ProcessPoolExecutor, pending: Iterable[Future[Any]]) -> None:
     """Drop the queued runs and end the running ones now, not when they finish.
 
-    The pool has no public way to stop a running task, and its manager thread (which the
-    interpreter joins at exit) may still be replacing a finished worker: its processes are
-    terminated until that thread has ended, for at most ``STOP_TIMEOUT_S``.
+    The pool has no public way to stop a running task: its worker processes are terminated until
+    its manager thread (which the interpreter joins at exit) has seen the pool break and ended,
+    for at most ``STOP_TIMEOUT_S``; only then is the pool shut down (shutting it down first races
+    with the manager replacing a finished worker, and the manager thread dies with a traceback).
     """
+    for future in pending:
+        future.cancel()
     manager = getattr(pool, "_executor_manager_thread", None)
-    processes = dict(getattr(pool, "_processes", None) or {})
-    pool.shutdown(wait=False, cancel_futures=True)
+    processes: dict[int, Any] = {}
     deadline = time.monotonic() + STOP_TIMEOUT_S
     while True:
-        processes.update(getattr(manager, "processes", None) or {})
+        processes.update(getattr(pool, "_processes", None) or {})
         for process in processes.values():
             if process.is_alive():
                 process.terminate()
         if manager is None or not manager.is_alive() or time.monotonic() > deadline:
             break
         manager.join(timeout=0.05)
+    pool.shutdown(wait=False, cancel_futures=True)
     for process in processes.values():
         process.join(timeout=0.2)
 
@@ -70,6 +73,7 @@ def run_in_processes(specs: Sequence[RunSpec], workers: int = 1, scheduler: str 
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1,
                                initializer=_ignore_sigint)
     finished = False
+    pending: dict[Future[Any], RunSpec] = {}
     try:
         pending = {pool.submit(execute_run, spec): spec for spec in specs}
         while pending:
@@ -81,7 +85,7 @@ def run_in_processes(specs: Sequence[RunSpec], workers: int = 1, scheduler: str 
         if finished:
             pool.shutdown(wait=True)
         else:  # Ctrl-C, SIGTERM or an abandoned generator
-            _stop(pool)
+            _stop(pool, pending)
 
 
 def run_on_dask(specs: Sequence[RunSpec], workers: int = 1, scheduler: str | None = None) -> Finished:

@@ -214,7 +214,9 @@ class ScenarioFile(_ScenarioBase):
 
     target: str | None = Field(None, description="id of the object to retrieve; required with objects, "
                                "drawn by the seed with clutter if absent")
-    objects: list[SceneObject] | None = Field(None, description="hand-placed objects (or use clutter)")
+    # at most 500: the overlap check compares every pair, and no table holds more
+    objects: Annotated[list[SceneObject], Field(max_length=500)] | None = Field(
+        None, description="hand-placed objects, at most 500 (or use clutter)")
     clutter: Clutter | None = Field(None, description="generated objects (or use objects)")
 
 
