@@ -106,6 +106,7 @@ def _object_problems(objects: tuple[Cylinder | Box, ...], scenario: ScenarioFile
                 g = gap(prints[i], prints[j])
                 how = "overlap" if g < 0 else f"are closer than {clearance * 1000:g} mm ({g * 1000:.1f} mm)"
                 out.append(doc.problem(here + ("position",), f"objects '{objects[j].id}' and '{obj.id}' {how}"))
+                break  # the first neighbour says where to move it; n objects in a heap are not n² lines
     return out
 
 

@@ -15,7 +15,6 @@ from typing import Any, Hashable
 
 from ruamel.yaml import YAML
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
-from ruamel.yaml.events import CollectionEndEvent, CollectionStartEvent
 from ruamel.yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from tmp_idan_cli.errors import InputSyntaxError, Problem, Severity
@@ -189,19 +188,27 @@ def _pos(node: Node) -> tuple[int, int]:
     return m.line, m.column
 
 
-def _check_nesting(yaml: YAML, text: str, file: str) -> None:
-    """Refuse deep nesting before composing: ruamel's composer recurses once per level."""
+def _bound_nesting(yaml: YAML, file: str) -> None:
+    """Refuse deep nesting while composing: ruamel's composer recurses once per level, so 500
+    levels would exhaust Python's stack; the count is kept around its own ``compose_node``."""
+    composer = yaml.composer
+    compose_node = composer.compose_node
     depth = 0
-    for event in yaml.parse(text):
-        if isinstance(event, CollectionStartEvent):
-            depth += 1
-            if depth > MAX_DEPTH:
-                mark = event.start_mark
+
+    def bounded(parent: Any, index: Any) -> Any:
+        nonlocal depth
+        depth += 1
+        try:
+            if depth > MAX_DEPTH + 1:  # the root is level 0
+                mark = composer.parser.peek_event().start_mark
                 raise InputSyntaxError([Problem(file, mark.line + 1, mark.column + 1, "",
                                                 f"nested more than {MAX_DEPTH} levels deep: the limit "
                                                 "for an input file")])
-        elif isinstance(event, CollectionEndEvent):
+            return compose_node(parent, index)
+        finally:
             depth -= 1
+
+    composer.compose_node = bounded
 
 
 def parse_yaml(text: str, file: str) -> YamlDocument:
@@ -213,7 +220,7 @@ def parse_yaml(text: str, file: str) -> YamlDocument:
     yaml = YAML(typ="safe", pure=True)
     doc = YamlDocument(file, None)
     try:
-        _check_nesting(YAML(typ="safe", pure=True), text, file)
+        _bound_nesting(yaml, file)
         root = yaml.compose(text)
         # scalars are constructed while walking: an unknown tag (``!thing``) fails here
         doc.data = None if root is None else _Builder(yaml, doc).build(root, ())
