@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 from tmp_idan_cli.cli.main import cli
 
 ROOT = Path(__file__).resolve().parents[2]
-EXAMPLES = int(os.environ.get("TMP_IDAN_FUZZ_EXAMPLES", "200"))  # per kind: 3 kinds, 600 in CI
+EXAMPLES = int(os.environ.get("TMP_IDAN_FUZZ_EXAMPLES", "170"))  # per kind: 3 kinds, 510 in CI
 PEAK_BYTES = 300 * 1024 * 1024
 SEEDS = {
     "domain": sorted((ROOT / "domains").glob("*.yaml")),

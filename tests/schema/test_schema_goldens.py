@@ -18,6 +18,7 @@ from tmp_idan_cli.errors import InputError
 from tmp_idan_cli.schema.andor_text import read_andor
 from tmp_idan_cli.schema.domain_loader import load_domain
 from tmp_idan_cli.schema.scenario_loader import load_scenario
+from tmp_idan_cli.schema.validate import validate_path
 
 SUITES: list[tuple[str, str, Callable[[str], Any]]] = [
     ("domains/invalid", "*.yaml", load_domain),
@@ -25,6 +26,9 @@ SUITES: list[tuple[str, str, Callable[[str], Any]]] = [
     ("scenarios/invalid", "*.yaml", load_scenario),
     ("andor/invalid", "*.txt", read_andor),
     ("andor/valid", "*.txt", read_andor),  # quirks of real files: loads, with warnings
+    # hostile or senseless input of any kind, read as `tmp-idan validate` reads it (issue 12)
+    ("inputs", "*.yaml", validate_path),
+    ("inputs", "*.txt", validate_path),
 ]
 
 CASES = [
