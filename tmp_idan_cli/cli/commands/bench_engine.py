@@ -23,7 +23,7 @@ def bench_engine(repeats: int, objects: int, as_json: bool) -> None:
 
     \b
     Example:
-      tmp-idan bench-engine --repeats 5000
+      tmp-idan bench-engine --repeats 500
     """
     from rich.table import Table
 
