@@ -72,3 +72,20 @@ def test_summaries_and_the_linear_fit() -> None:
     verdicts = {t.name: t.met for t in check_targets(rows)}
     assert verdicts["total TP linear in d"] is True
     assert verdicts["peak memory of a 64-object run"] is True
+
+
+def test_a_failed_run_keeps_its_traceback_out_of_the_rows(tmp_path: Path) -> None:
+    def failing(specs: Sequence[RunSpec], workers: int = 1, scheduler: str | None = None) -> Iterator[Any]:
+        for spec in specs:
+            row = {"objects": spec.objects, "run": spec.run, "seed": spec.seed, "selection": spec.selection,
+                   "status": "error", "solved": False, "error": "RuntimeError: boom",
+                   "traceback": 'Traceback (most recent call last):\n  File "x.py", line 1\nRuntimeError: boom\n'}
+            yield spec, row
+
+    options = SweepOptions(objects=(4,), runs=1, seed=0, selections=("paper",), out=tmp_path)
+    run_sweep(options, executor=failing)
+    (row,) = json.loads((tmp_path / "runs.json").read_text())
+    assert row["error"] == "RuntimeError: boom" and "traceback" not in row
+    assert "Traceback" not in (tmp_path / "runs.csv").read_text()
+    log = (tmp_path / "errors.log").read_text()
+    assert log.startswith("--- objects 4, run 0, seed ") and "RuntimeError: boom" in log
