@@ -132,7 +132,7 @@ class _Builder:
             return self._scalar(node, path)
         if id(node) in self._active:
             raise _too_much(self._doc.file, node, path, "recursive alias")
-        if len(path) >= MAX_DEPTH:  # the event pre-pass bounds written nesting; aliases can add more
+        if len(path) >= MAX_DEPTH:  # _bound_nesting bounds written nesting; aliases can add more
             raise _too_much(self._doc.file, node, path, f"nested more than {MAX_DEPTH} levels deep: the "
                             "limit for an input file")
         self._active.add(id(node))
