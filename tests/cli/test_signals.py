@@ -40,7 +40,10 @@ def run_until(args: list[str], ready: str, signum: int, cwd: Path, timeout_s: fl
     """
     leader, follower = pty.openpty()
     env = {**os.environ, "PYTHONUNBUFFERED": "1", "COLUMNS": "200"}
-    process = subprocess.Popen(TMP_IDAN + args, stdin=follower, stdout=follower, stderr=follower, cwd=cwd, env=env)
+    # SIGINT back to its default in the child: a runner started in the background (nohup, `&`)
+    # ignores it, and Python then never turns Ctrl-C into KeyboardInterrupt
+    process = subprocess.Popen(TMP_IDAN + args, stdin=follower, stdout=follower, stderr=follower, cwd=cwd, env=env,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     os.close(follower)
     output, sent_at = b"", None
     deadline = time.monotonic() + timeout_s
