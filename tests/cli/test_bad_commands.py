@@ -216,3 +216,11 @@ def test_an_unusable_home_falls_back_to_a_temporary_cache(tmp_path: Path, monkey
     finally:
         baxter_model.cache_dir.cache_clear()
     assert folder.parent == tmp_path and folder.name.startswith("tmp-idan-cache-") and folder.is_dir()
+
+
+def test_andor_text_given_to_plan_is_named_for_what_it_is(run) -> None:  # type: ignore[no-untyped-def]
+    status, output = run("plan", "domains/andor/tmp-benchmark-hanoi.txt")
+    assert status == 2
+    assert output.splitlines()[0] == ("domains/andor/tmp-benchmark-hanoi.txt:1:1: this is ANDOR text (a static graph "
+                                      "for solve and convert), expected a scenario YAML file such as "
+                                      "scenarios/clutter-4.yaml")

@@ -30,6 +30,9 @@ def _example(kind: str) -> str:
 def require_kind(doc: YamlDocument, expected: str) -> None:
     """Raise ``SchemaError`` if ``doc`` is plainly the other kind of file (a domain given to ``plan``)."""
     found = guess_kind(doc.data)
+    if found is None and doc.file.lower().endswith(".txt") and not isinstance(doc.data, dict):
+        raise SchemaError([doc.problem((), f"this is ANDOR text (a static graph for solve and convert), "
+                                       f"expected a {expected} YAML file such as {_example(expected)}")])
     if found is None or found == expected:
         return
     keys = DOMAIN_KEYS if found == "domain" else SCENARIO_KEYS
