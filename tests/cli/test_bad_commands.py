@@ -224,3 +224,19 @@ def test_andor_text_given_to_plan_is_named_for_what_it_is(run) -> None:  # type:
     assert output.splitlines()[0] == ("domains/andor/tmp-benchmark-hanoi.txt:1:1: this is ANDOR text (a static graph "
                                       "for solve and convert), expected a scenario YAML file such as "
                                       "scenarios/clutter-4.yaml")
+
+
+def test_a_folder_that_cannot_be_written_is_found_before_any_run(run, tmp_path: Path,  # type: ignore[no-untyped-def]
+                                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    # the tests run as root here, for whom chmod does not make a folder read-only: the write probe
+    # is made to fail as it would on a read-only folder or mount
+    import tempfile as tempfile_module
+
+    def refuse(*args: object, **kwargs: object) -> None:
+        raise PermissionError(13, "Permission denied")
+
+    monkeypatch.setattr(tempfile_module, "TemporaryFile", refuse)
+    status, output = run(*BENCH, "--out", str(tmp_path))
+    assert status == 2
+    assert f"tmp-idan: cannot write results into {tmp_path}: Permission denied" in output.splitlines()
+    assert not (tmp_path / "runs.json").exists()
