@@ -1,4 +1,4 @@
-"""Schema layer: the authors' ANDOR text format (``/work/shared/andor-graphs``) → a static ``Domain``.
+"""Schema layer: the authors' ANDOR text format (examples: ``domains/andor/``) → a static ``Domain``.
 
 Format: ``NAME NODE_COUNT GOAL`` on line 1, ``NODE COST`` lines, then hyper-arc blocks
 ``HYPERARC K PARENT COST -`` followed by K child lines.  A structural error (wrong counts, a
@@ -10,10 +10,11 @@ collected and raised together as ``SemanticError``.  Quirks of real files become
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 
 from tmp_idan_cli.errors import InputSyntaxError, Problem, SemanticError, Severity
-from tmp_idan_cli.schema.domain import Domain, HyperArc, Node
+from tmp_idan_cli.schema.domain import MAX_COST, Domain, HyperArc, Node
 from tmp_idan_cli.schema.domain_checks import check_domain
 from tmp_idan_cli.schema.domain_loader import LoadedDomain
 from tmp_idan_cli.schema.domain_writer import domain_to_yaml
@@ -24,6 +25,10 @@ __all__ = ["read_andor", "parse_andor", "domain_to_yaml"]
 
 _HEADER = "'NAME NODE_COUNT GOAL_NODE'"
 _ARC = "'HYPERARC CHILD_COUNT PARENT COST -'"
+# what the authors' C++ reader (``std::stoi``/``std::stod``) takes; Python's int() and float() would
+# also take ``1_0`` as 10 and words such as ``infinity``
+_WHOLE = re.compile(r"[+-]?[0-9]+")
+_DECIMAL = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
 
 
 @dataclass(frozen=True)
@@ -103,11 +108,12 @@ class _Reader:
 
     def number(self, line: _Line, token: int, what: str, *, whole: bool = False) -> float:
         text = line.tokens[token]
-        try:
-            value = int(text) if whole else float(text)
-        except ValueError:
+        if not (_WHOLE if whole else _DECIMAL).fullmatch(text):
             kind = "a whole number" if whole else "a number"
-            raise self.fail(line.number, line.columns[token], f"{what} '{text}' is not {kind}") from None
+            raise self.fail(line.number, line.columns[token], f"{what} '{text}' is not {kind}")
+        if len(text) > 300:  # int() refuses 4,300 digits; no count or cost needs so many
+            raise self.fail(line.number, line.columns[token], f"{what} has {len(text)} digits: too large")
+        value = int(text) if whole else float(text)
         if not math.isfinite(value):
             raise self.fail(line.number, line.columns[token], f"{what} '{text}' is not a finite number")
         return value
@@ -117,6 +123,9 @@ def parse_andor(text: str, file: str = "<string>", *, goal_required: bool = True
     """Read ANDOR text into a static ``Domain`` (no virtual node; ``goal`` is the file's goal)."""
     reader = _Reader(text, file)
     header = reader.next_line("the header " + _HEADER)
+    if _looks_like_yaml(file, header):
+        raise reader.fail(header.number, 1, "this is a YAML file, expected ANDOR text (first line "
+                          f"{_HEADER}): YAML domains are read as they are, without conversion")
     if len(header.tokens) != 3:
         raise reader.fail(header.number, 1, f"expected the header {_HEADER}, got {len(header.tokens)} fields")
     name, goal = header.tokens[0], header.tokens[2]
@@ -137,6 +146,23 @@ def parse_andor(text: str, file: str = "<string>", *, goal_required: bool = True
     return LoadedDomain(domain, file, reader.found.sorted_warnings())
 
 
+def _checked_cost(reader: _Reader, line: _Line, token: int, path: KeyPath, cost: float) -> float:
+    """The cost, or 0 after reporting a negative one or one above ``MAX_COST`` (as the YAML schema does)."""
+    if cost < 0:
+        reader.semantic(line, token, path, f"negative cost {line.tokens[token]}")
+        return 0.0
+    if cost > MAX_COST:
+        reader.semantic(line, token, path, f"cost {line.tokens[token]} is above the limit {MAX_COST:g}")
+        return 0.0
+    return cost
+
+
+def _looks_like_yaml(file: str, header: _Line) -> bool:
+    first = header.tokens[0]
+    return file.lower().endswith((".yaml", ".yml")) or first.endswith(":") or first in ("---", "%YAML") or (
+        first.startswith("#"))
+
+
 def _read_nodes(reader: _Reader, count: int) -> dict[str, Node]:
     nodes: dict[str, Node] = {}
     for index in range(count):
@@ -153,9 +179,7 @@ def _read_nodes(reader: _Reader, count: int) -> dict[str, Node]:
             continue
         reader.at.marks[path] = Mark(line.number, 1)
         reader.at.marks[path + ("cost",)] = Mark(line.number, line.columns[1])
-        if cost < 0:
-            reader.semantic(line, 1, path + ("cost",), f"negative cost {line.tokens[1]}")
-            cost = 0.0
+        cost = _checked_cost(reader, line, 1, path + ("cost",), cost)
         nodes[node] = Node(cost=cost)
     return nodes
 
@@ -191,9 +215,7 @@ def _read_arcs(reader: _Reader, nodes: dict[str, Node]) -> dict[str, HyperArc]:
             reader.at.marks[path + ("children", i)] = Mark(child_line, 1)
         if parent not in nodes:
             reader.semantic(line, 2, path + ("parent",), f"unknown node '{parent}'")
-        if cost < 0:
-            reader.semantic(line, 3, path + ("cost",), f"negative cost {line.tokens[3]}")
-            cost = 0.0
+        cost = _checked_cost(reader, line, 3, path + ("cost",), cost)
         if name.endswith("_human"):
             reader.warn(line.number, 1, f"hyper-arc '{name}' is meant for a human operator; "
                          "it is kept as an ordinary hyper-arc", format_path(path))

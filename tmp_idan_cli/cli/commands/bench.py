@@ -10,9 +10,12 @@ import click
 from tmp_idan_cli.cli.commands.plan import FaultsParam
 from tmp_idan_cli.cli.error_boundary import debug_option
 from tmp_idan_cli.cli.output import console
+from tmp_idan_cli.task_planner.selection import STRATEGIES
 
-_SELECTIONS = ("paper", "blockers")
+# the selection registry feeds the choices; "both" compares every strategy on the same scenarios
+_SELECTIONS = tuple(STRATEGIES)
 _DEFAULT_OBJECTS = "4,8,15,20,30,42,49,64"  # Table II's counts (bench/runs.py: TABLE_II_OBJECTS)
+_MAX_OBJECTS = 200  # the clutter generator's limit (schema/scenario.py: Clutter.count)
 
 
 def _ints(ctx: click.Context, param: click.Parameter, value: str) -> tuple[int, ...]:
@@ -22,15 +25,33 @@ def _ints(ctx: click.Context, param: click.Parameter, value: str) -> tuple[int, 
         raise click.BadParameter("expected object counts separated by commas, e.g. 4,8,15") from None
     if not counts or any(n < 1 for n in counts):
         raise click.BadParameter("expected positive object counts, e.g. 4,8,15")
+    if any(n > _MAX_OBJECTS for n in counts):
+        raise click.BadParameter(f"at most {_MAX_OBJECTS} objects per scenario (the clutter generator's limit)")
     return tuple(dict.fromkeys(counts))
 
 
 def _selections(ctx: click.Context, param: click.Parameter, value: str) -> tuple[str, ...]:
-    names = _SELECTIONS if value == "both" else tuple(v.strip() for v in value.split(",") if v.strip())
-    unknown = [n for n in names if n not in _SELECTIONS]
-    if unknown or not names:
-        raise click.BadParameter(f"expected {', '.join(_SELECTIONS)}, a comma list of them, or 'both'")
-    return tuple(dict.fromkeys(names))
+    return _SELECTIONS if value == "both" else (value,)
+
+
+def _require_bench_extra(pddl: bool, executor: str) -> None:
+    """Fast Downward and Dask come with the ``bench`` extra; say so before any run, not after one."""
+    import importlib.util
+
+    needed = [(pddl, "unified_planning", "the Fast Downward baseline", "--no-pddl"),
+              (pddl, "up_fast_downward", "the Fast Downward baseline", "--no-pddl"),
+              (executor == "dask", "distributed", "--executor dask", "--executor process")]
+    for wanted, module, what, instead in needed:
+        if wanted and importlib.util.find_spec(module) is None:
+            raise click.UsageError(f"{what} needs the 'bench' extra ({module} is not installed): "
+                                   f"pip install -e '.[bench]', or use {instead}")
+
+
+def _reject_empty(ctx: click.Context, param: click.Parameter, value: str) -> Path:
+    # click turns "" into Path("."): the current folder, which the user did not name
+    if not value.strip():
+        raise click.BadParameter("expected a folder for the results, not an empty name")
+    return Path(value)
 
 
 class _Progress:
@@ -56,13 +77,14 @@ class _Progress:
 @click.command()
 @click.option("--objects", default=_DEFAULT_OBJECTS, show_default=True, callback=_ints,
               help="Object counts to sweep, comma-separated (Table II's by default).")
-@click.option("--runs", type=click.IntRange(1), default=3, show_default=True,
+@click.option("--runs", type=click.IntRange(1, 1000), default=3, show_default=True,
               help="Runs per object count; each run has its own seed, hence its own target location.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Base seed: a run's seed derives from it, "
               "the object count and the run index.")
-@click.option("--selection", default="paper", show_default=True, callback=_selections,
-              help="Object choice: paper, blockers, or 'both' to compare them on the same scenarios.")
-@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=Path("bench-out"),
+@click.option("--selection", type=click.Choice([*_SELECTIONS, "both"]), default="paper", show_default=True,
+              callback=_selections, help="Object choice (as plan's --selection), or 'both' to compare them "
+              "on the same scenarios.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default="bench-out", callback=_reject_empty,
               show_default=True, help="Directory for runs.csv, runs.json and the plots; a re-run resumes it.")
 @click.option("--pddl/--no-pddl", default=True, show_default=True,
               help="Also solve each scenario with Fast Downward, replanning after every action.")
@@ -71,7 +93,7 @@ class _Progress:
 @click.option("--perception", type=click.Choice(["truth", "camera"]), default="truth", show_default=True,
               help="How our runs know the scene: the simulator's truth, or the head camera (its errors and "
               "time per observation become columns).")
-@click.option("--workers", type=click.IntRange(1), default=1, show_default=True, help="Runs in parallel.")
+@click.option("--workers", type=click.IntRange(1, 256), default=1, show_default=True, help="Runs in parallel.")
 @click.option("--executor", type=click.Choice(["process", "dask"]), default="process", show_default=True,
               help="Local worker processes, or a Dask distributed cluster.")
 @click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address (default: a LocalCluster).")
@@ -88,11 +110,14 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
     resumes it. Prints Table II beside the paper's values, Table I per graph, the Fast Downward
     baseline and the targets, and writes Fig. 3's histograms and the TP-vs-depth fit as PNG.
 
+    Runs go to local worker processes, or to Dask: a LocalCluster, or an existing cluster with
+    --scheduler tcp://HOST:8786 (its workers need tmp-idan installed).
+
     \b
     Examples:
       tmp-idan bench --objects 4,8,15 --runs 1 --out bench-small
       tmp-idan bench --selection both --workers 2
-      tmp-idan bench --executor dask --scheduler tcp://scheduler-host:8786
+      tmp-idan bench --executor dask --workers 2 --objects 4,8 --runs 1 --out bench-dask
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -103,13 +128,14 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
 
     if scheduler is not None and executor != "dask":
         raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
+    _require_bench_extra(pddl, executor)
     options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler,
                            perception, faults)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     try:
         with Progress(*columns, console=progress_console()) as live:
             result = run_sweep(options, _Progress(live))
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # Ctrl-C or SIGTERM (cli/interrupts.py): the workers are stopped already
         click.echo(f"tmp-idan: sweep interrupted; finished runs are kept in {out_dir}/runs.json — "
                    "run the same command again to resume", err=True)
         raise
