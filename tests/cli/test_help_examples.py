@@ -83,8 +83,15 @@ def clone(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     return tmp_path
 
 
-@pytest.mark.parametrize("example", all_examples())
-def test_help_example_runs_from_a_clone(example: str, clone: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def examples_by_command() -> dict[str, list[str]]:
+    """Each help's examples in order: a later one may read what an earlier one wrote (``> run.json``)."""
+    grouped: dict[str, list[str]] = {}
+    for command in [None, *COMMANDS]:
+        grouped[command or "tmp-idan"] = examples_in(help_text(command))
+    return grouped
+
+
+def run_example(example: str, clone: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     words = shlex.split(example)[1:]
     redirect = None
     if ">" in words:
@@ -104,6 +111,13 @@ def test_help_example_runs_from_a_clone(example: str, clone: Path, monkeypatch: 
     if redirect is not None:
         (clone / redirect).write_text(result.stdout)
         assert (clone / redirect).stat().st_size > 0
+
+
+@pytest.mark.parametrize("command", list(examples_by_command()))
+def test_help_examples_run_from_a_clone(command: str, clone: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """One command's examples, in the order its help gives them, in one fresh clone."""
+    for example in examples_by_command()[command]:
+        run_example(example, clone, monkeypatch)
 
 
 def readme_commands() -> list[str]:

@@ -33,7 +33,7 @@ def bench_motion(queries: int, planner: str, scenes: tuple[str, ...], scene_seed
 
     \b
     Example:
-      tmp-idan bench-motion --queries 60 --json
+      tmp-idan bench-motion --scene packed --queries 4 --json
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
