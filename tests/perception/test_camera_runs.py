@@ -57,9 +57,9 @@ ONE_OBJECT = "objects:\n  - {id: a, shape: cylinder, radius: 0.02, height: 0.12,
 
 
 def test_a_camera_that_sees_no_table_is_bad_input_at_the_table(tmp_path: Path) -> None:
-    # 3 m away: beyond the depth camera's range, the head turned towards it or not
-    path = _write(tmp_path, "table: {center: [3.0, 0.0], size: [0.35, 0.90], height: -0.10}\n"
-                  + ONE_OBJECT.replace("POS", "3.0, 0.0"))
+    # behind the robot: the head camera, looking forward and down, sees none of it
+    path = _write(tmp_path, "table: {center: [-1.2, 0.0], size: [0.35, 0.90], height: -0.10}\n"
+                  + ONE_OBJECT.replace("POS", "-1.2, 0.0"))
     result = CliRunner().invoke(cli, ["plan", str(path), "--perception", "camera"])
     assert result.exit_code == 2, result.output
     assert f"{path}:3:8: table: perception: camera: the head camera sees 0 pixels of the table's top" in result.output

@@ -43,8 +43,8 @@ class Drawn:
     dims: dict[str, object]
 
     def at(self, x: float, y: float, yaw: float | None = None) -> Footprint:
-        probe = footprint(make_object(self, "probe", x, y, yaw))
-        return probe
+        # a probe may stand off the table (a lattice tries sites beyond it): not a scenario object
+        return footprint(make_object(self, "probe", x, y, yaw, validate=False))
 
     def bounding_radius(self) -> float:
         return self.at(0.0, 0.0).bounding_radius()
@@ -64,13 +64,18 @@ def draw_shape(rng: random.Random, spec: Clutter) -> Drawn:
                          "yaw": round(rng.uniform(0.0, math.pi), 4)})
 
 
-def make_object(drawn: Drawn, oid: str, x: float, y: float, yaw: float | None = None) -> Cylinder | Box:
-    """The object ``drawn`` at (x, y); ``yaw`` overrides a drawn box yaw (lattices align boxes)."""
+def make_object(drawn: Drawn, oid: str, x: float, y: float, yaw: float | None = None, *,
+                validate: bool = True) -> Cylinder | Box:
+    """The object ``drawn`` at (x, y); ``yaw`` overrides a drawn box yaw (lattices align boxes).
+
+    A box looks the same turned half a turn, so its yaw is kept in [0, pi): the scenario's range.
+    """
     dims = dict(drawn.dims)
     if yaw is not None and drawn.shape == "box":
-        dims["yaw"] = round(yaw, 4)
+        dims["yaw"] = round(yaw % math.pi, 4)
     data = {"id": oid, "shape": drawn.shape, "position": (x, y), **dims}
-    return Cylinder.model_validate(data) if drawn.shape == "cylinder" else Box.model_validate(data)
+    model = Cylinder if drawn.shape == "cylinder" else Box
+    return model.model_validate(data) if validate else model.model_construct(**data)
 
 
 def coloured(objects: list[Cylinder | Box], target: str) -> tuple[Cylinder | Box, ...]:

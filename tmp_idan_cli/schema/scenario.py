@@ -158,8 +158,8 @@ class Limits(_Frozen):
 class Faults(_Frozen):
     """Injected failures, drawn from their own seeded generator so that a run reproduces."""
 
-    grasp_miss: Fraction = Field(default=0.0, description="Probability that a pick's fingers close on nothing.")
-    slip: Fraction = Field(default=0.0, description="Probability that a carried object drops from the hand "
+    grasp_miss: Fraction = Field(default=0.0, description="Probability (0..1) that a pick's fingers close on nothing.")
+    slip: Fraction = Field(default=0.0, description="Probability (0..1) that a carried object drops from the hand "
                            "during a handover or a place.")
     seed: Seed | None = Field(
         default=None, description="Seed of the fault generator; default: the scenario's seed.")
