@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import subprocess
 import sys
 import textwrap
@@ -14,7 +15,9 @@ HERE = Path(__file__).resolve().parent
 def run(code: str) -> subprocess.CompletedProcess[str]:
     prelude = f"import sys; sys.path[:0] = [{str(ROOT)!r}, {str(HERE)!r}]\n"
     return subprocess.run(
-        [sys.executable, "-c", prelude + textwrap.dedent(code)], capture_output=True, text=True, timeout=120
+        [sys.executable, "-c", prelude + textwrap.dedent(code)], capture_output=True, text=True, timeout=120,
+        # a runner started in the background ignores SIGINT, and the child would inherit that
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
 
 
