@@ -2,16 +2,16 @@
 
 Each ``tests/fixtures/solve/NAME.json`` names its input graph (relative to ``tests/fixtures``) and
 the expected goal, cost and hyper-arc order.  ``TMP_IDAN_UPDATE_GOLDENS=1`` rewrites them from the
-solver on purpose; the checked-in ones were worked out by hand from the files.
+solver on purpose (and fails: review, rerun); the checked-in ones were worked out by hand from the files.
 """
 
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import pytest
+from golden_files import check_golden
 
 from tmp_idan_cli.andor.graph import AndOrGraph
 from tmp_idan_cli.andor.solve import solve
@@ -33,6 +33,4 @@ def test_solve_matches_golden(golden: Path) -> None:
     result = solve(AndOrGraph.from_domain(loaded.domain))
     actual = {"graph": expected["graph"], **result.to_json()}
     del actual["ignored_terms"]  # ANDOR costs are plain numbers
-    if os.environ.get("TMP_IDAN_UPDATE_GOLDENS") == "1":
-        golden.write_text(json.dumps(actual, indent=2) + "\n")
-    assert actual == expected
+    check_golden(golden, json.dumps(actual, indent=2) + "\n", parse=json.loads)

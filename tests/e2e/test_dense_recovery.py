@@ -7,10 +7,10 @@ goal area, nothing left in a hand.
 from __future__ import annotations
 
 import json
-import os
 from functools import lru_cache
 from pathlib import Path
 
+from golden_files import check_golden
 from test_trace_goldens import GOLDENS, normalised
 
 from tmp_idan_cli.planning import PlanOptions, final_scene, plan_scenario
@@ -78,11 +78,7 @@ def test_the_boxed_target_trace_matches_its_golden() -> None:
     # The dense case's golden: two pushes, then the target (rewrite with TMP_IDAN_UPDATE_GOLDENS=1).
     report, _ = _boxed()
     actual = normalised({k: v for k, v in report.to_json().items() if k != "scenario"})
-    golden = GOLDENS / "boxed-target.json"
-    if os.environ.get("TMP_IDAN_UPDATE_GOLDENS") == "1":
-        golden.write_text(json.dumps(actual, indent=1) + "\n", encoding="utf-8")
-    assert golden.exists(), "no golden for boxed-target: run with TMP_IDAN_UPDATE_GOLDENS=1"
-    assert actual == json.loads(golden.read_text(encoding="utf-8"))
+    check_golden(GOLDENS / "boxed-target.json", json.dumps(actual, indent=1) + "\n", parse=json.loads)
 
 
 def test_no_room_in_storage_nor_on_the_table_ends_storage_full() -> None:

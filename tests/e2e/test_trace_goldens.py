@@ -10,6 +10,7 @@ import os
 from typing import Any
 
 import pytest
+from golden_files import check_golden
 from click.testing import CliRunner
 from test_plan_end_to_end import ROOT, SCENARIOS, planned
 
@@ -55,12 +56,7 @@ def traced() -> dict[str, dict[str, Any]]:
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_trace_json_matches_its_golden(traced: dict[str, dict[str, Any]], name: str) -> None:
     actual = normalised(traced[name])
-    golden = GOLDENS / f"{name}.json"
-    if os.environ.get("TMP_IDAN_UPDATE_GOLDENS") == "1":
-        golden.parent.mkdir(parents=True, exist_ok=True)
-        golden.write_text(json.dumps(actual, indent=1) + "\n", encoding="utf-8")
-    assert golden.exists(), f"no golden for {name}: run with TMP_IDAN_UPDATE_GOLDENS=1"
-    assert actual == json.loads(golden.read_text(encoding="utf-8"))
+    check_golden(GOLDENS / f"{name}.json", json.dumps(actual, indent=1) + "\n", parse=json.loads)
 
 
 @pytest.mark.parametrize("name", SCENARIOS)

@@ -2,16 +2,17 @@
 
 The first line of an expected file is the outcome (``OK`` or the error class), then every problem
 as ``file:line:column: key.path: message``, errors first, then warnings.  Rewrite the goldens on
-purpose with ``TMP_IDAN_UPDATE_GOLDENS=1 python -m pytest tests/schema``.
+purpose with ``TMP_IDAN_UPDATE_GOLDENS=1 python -m pytest tests/schema`` (the rewrite fails each test:
+review the diff, then rerun); a fixture under ``invalid/`` that loads fails before any rewrite.
 """
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any, Callable
 
 import pytest
+from golden_files import check_golden
 from schema_paths import FIXTURES, ROOT
 
 from tmp_idan_cli.errors import InputError
@@ -52,16 +53,16 @@ def test_every_suite_has_cases() -> None:
 @pytest.mark.parametrize(("path", "loader"), CASES)
 def test_golden(path: Path, loader: Callable[[str], Any], at_root: Path) -> None:
     actual = render(loader, str(path.relative_to(ROOT)))
-    expected_file = path.with_suffix(".expected")
-    if os.environ.get("TMP_IDAN_UPDATE_GOLDENS") == "1":
-        expected_file.write_text(actual, encoding="utf-8")
-    assert expected_file.exists(), f"no golden for {path.name}: run with TMP_IDAN_UPDATE_GOLDENS=1"
-    assert actual == expected_file.read_text(encoding="utf-8")
+    if path.parent.name == "invalid":  # checked before any rewrite: an invalid fixture stays invalid
+        assert not actual.startswith("OK"), f"{path.name} is meant to be invalid but loads"
+    check_golden(path.with_suffix(".expected"), actual)
 
 
-@pytest.mark.parametrize("path", [p for p in sorted((FIXTURES / "domains" / "invalid").glob("*.yaml"))],
-                         ids=lambda p: p.name)
-def test_invalid_domains_fail(path: Path, at_root: Path) -> None:
+INVALID_CASES = [case for case in CASES if "/invalid/" in str(case.id)]
+
+
+@pytest.mark.parametrize(("path", "loader"), INVALID_CASES)
+def test_invalid_fixtures_fail(path: Path, loader: Callable[[str], Any], at_root: Path) -> None:
     # an "invalid" fixture that loads would make its golden a silent OK
     with pytest.raises(InputError):
-        load_domain(str(path.relative_to(ROOT)))
+        loader(str(path.relative_to(ROOT)))
