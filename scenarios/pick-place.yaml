@@ -1,6 +1,7 @@
 # pick-place: the paper's toy example (Fig. 1 and Fig. 2) with Baxter's right arm only.  The red
-# target stands boxed in by three blockers; whichever object is cheapest is picked, blockers go to
-# storage and the next graph grows, until the target is placed in the goal area.
+# target stands boxed in by three blockers; whichever object is cheapest is picked: while the target
+# cannot be picked, blockers go to storage and the next graph grows.  (With top grasps allowed,
+# the default, the right hand now reaches the target over its blockers, so one graph suffices.)
 #
 # Also the documented example of the scenario syntax.  Positions are in Baxter's base frame
 # (x forward, y left, z up, metres); objects stand on the table top.  Optional keys and defaults:
@@ -23,12 +24,12 @@
 domain: ../domains/pick-place.yaml   # relative to this file
 seed: 1
 target: red
-description: One-arm pick and place (Fig. 2); right arm, two blockers in front of the target.
+description: One-arm pick and place (Fig. 2); right arm, three blockers around the target.
 # One arm: both areas lie on the right arm's side (the right arm reaches nothing at y ≥ 0.5).
 storage: {center: [0.45, -0.60], size: [0.20, 0.20], height: -0.10}
 goal:    {center: [0.68, -0.60], size: [0.16, 0.20], height: -0.10}
 limits: {depth: 10, motion_time_s: 1.0}
-objects:                             # the target boxed in on three sides, so the network deepens
+objects:                             # the target boxed in on three sides
   - {id: red,   shape: cylinder, radius: 0.02, height: 0.12, position: [0.68, -0.20], color: red}
   - {id: blue,  shape: box, size: [0.03, 0.03, 0.12], position: [0.639, -0.20], color: blue}
   - {id: green, shape: box, size: [0.03, 0.03, 0.12], position: [0.68, -0.241], color: green}

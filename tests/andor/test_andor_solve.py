@@ -147,16 +147,24 @@ def _random_graph(rng: random.Random) -> tuple[dict[str, float], list[tuple[str,
     return nodes, arcs, rng.choice(names)
 
 
-@pytest.mark.parametrize("seed", range(400))
-def test_solve_matches_the_fixpoint_and_orders_arcs_validly(seed: int) -> None:
+PROPERTY_EXAMPLES = 400  # one test over 400 seeded random graphs (reported as one test, not 400)
+
+
+def test_solve_matches_the_fixpoint_and_orders_arcs_validly() -> None:
+    checked = [_check_random_graph(seed) for seed in range(PROPERTY_EXAMPLES)]
+    assert len(checked) == PROPERTY_EXAMPLES and any(checked) and not all(checked)  # solvable and not
+
+
+def _check_random_graph(seed: int) -> bool:
+    """One example; returns whether its goal was solvable (a failed assertion names the seed)."""
     nodes, arcs, goal = _random_graph(random.Random(seed))
     graph = AndOrGraph.from_domain(static_domain(nodes, arcs, goal))
     result = solve(graph)
     expected = _reference_costs(nodes, arcs)[goal]
-    assert result.solved == (expected != math.inf)
+    assert result.solved == (expected != math.inf), f"seed {seed}"
     if not result.solved:
-        return
-    assert result.cost == expected
+        return False
+    assert result.cost == expected, f"seed {seed}"
     by_id = {a: (children, parent, c) for a, children, parent, c in arcs}
     parents = {p for _, _, p, _ in arcs}
     achieved: set[str] = set()
@@ -175,4 +183,5 @@ def test_solve_matches_the_fixpoint_and_orders_arcs_validly(seed: int) -> None:
         children, _, c = by_id[chosen[node]]
         return nodes[node] + c + sum(tree_cost(ch) for ch in children)
 
-    assert tree_cost(goal) == result.cost
+    assert tree_cost(goal) == result.cost, f"seed {seed}"
+    return True

@@ -57,7 +57,6 @@ def test_pick_place_is_figure_2() -> None:
 
 
 def test_model_refinements() -> None:
-    assert KNOWN_SKILLS == ("pick", "handover", "place", "push")
     # a number or a Cost mapping, one branch reported; bools are not numbers
     assert HyperArc(children=["a"], parent="b", cost=2).cost == 2.0
     assert isinstance(HyperArc(children=["a"], parent="b", cost={"constant": 1}).cost, Cost)

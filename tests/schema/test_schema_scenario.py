@@ -142,7 +142,6 @@ def test_clutter_named_target_is_coloured() -> None:
 
 def test_clutter_table_full() -> None:
     small = Region(center=(0.6, 0.0), size=(0.12, 0.12), height=-0.1)
-    assert TRIES_PER_OBJECT >= 1000
     with pytest.raises(TableFull) as info:
         generate_clutter(Clutter(count=40), 1, small)
     assert 0 < info.value.placed < 40

@@ -32,7 +32,10 @@ def test_every_event_names_its_type_and_graph_and_timings_end_in_s() -> None:
     finished = events[-1].to_json()
     assert {"task_planning_s", "status", "depth", "moved", "counts", "network"} <= set(finished["result"])
     assert "task_planning_s" not in ev.drop_timings(finished)["result"]
-    assert "execution_s" in events[5].to_json()["ack"] and "time_s" in events[5].to_json()["ack"]["attempts"][0]
+    acks = [e.to_json()["ack"] for e in events if isinstance(e, ev.Acknowledged)]
+    assert acks and all("execution_s" in ack for ack in acks)
+    assert all("time_s" in attempt for ack in acks for attempt in ack["attempts"])
+    assert any(ack["attempts"] for ack in acks)
 
 
 def test_the_second_graph_is_one_execution_failure() -> None:

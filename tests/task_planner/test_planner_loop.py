@@ -195,15 +195,24 @@ class SlowReachScene(TableScene):
 
 
 def test_task_planning_time_excludes_the_executor_the_observer_and_the_scene() -> None:
+    # An accounting check, not a speed check: the sleeps lie inside the wall time and outside
+    # task planning, so planning + sleeps <= wall holds on any machine, and fails if any sleep is counted.
     scene = SlowReachScene("red", _terms("b1"))
     executor = ScriptedExecutor(scene, [("pick", "red", "left", OK), ("place", "red", "left", OK)], sleep_s=0.05)
+    observed: list[object] = []
+
+    def slow_observer(event: object) -> None:
+        observed.append(event)
+        time.sleep(0.01)
+
     start = time.perf_counter()
-    result = run_plan(pick_only_domain(), scene, executor, observer=lambda e: time.sleep(0.01))
+    result = run_plan(pick_only_domain(), scene, executor, observer=slow_observer)
     wall = time.perf_counter() - start
-    assert result.solved and wall >= 0.1
+    assert result.solved and result.counts.tasks_sent == 2  # two executor calls, 0.05 s each
     # 2 arms for the target up front, then 2 target picks and 2 other picks: 6 slow answers
     assert result.counts.scene_query_s >= 6 * 0.005
-    assert 0 < result.task_planning_s < 0.02
+    slept = 2 * 0.05 + 0.01 * len(observed) + result.counts.scene_query_s
+    assert 0 < result.task_planning_s <= wall - slept
 
 
 def test_an_unknown_strategy_is_refused() -> None:

@@ -74,11 +74,20 @@ def test_storage_slots_are_deterministic_and_skip_occupied_ones() -> None:
 def test_gripper_targets_put_the_object_where_asked() -> None:
     grip_to_object = ((0.0, 0.0, 0.035), (1.0, 0.0, 0.0, 0.0))
     target = ((0.5, -0.55, -0.036), (0.0, 0.0, 0.0, 1.0))
-    for grip, pre in gripper_targets(target, grip_to_object):
+    targets = gripper_targets(target, grip_to_object)
+    assert len({t[0][1] for t in targets}) == len(targets) > 1  # several hand turns: several IK chances
+    for grip, pre in targets:
         placed = compose(grip, grip_to_object)
         assert math.dist(placed[0], target[0]) < 1e-9
-        assert abs(pre[0][2] - grip[0][2] - PRE_PLACE_HEIGHT) < 1e-9
-        assert math.dist(compose(invert(grip), grip)[0], (0, 0, 0)) < 1e-9
+        assert abs(axis(placed[1], 2)[2] - 1.0) < 1e-9  # the object stays upright
+        assert abs(pre[0][2] - grip[0][2] - PRE_PLACE_HEIGHT) < 1e-9 and pre[1] == grip[1]
+
+
+def test_a_pose_composed_with_its_inverse_is_the_identity() -> None:
+    pose = ((0.5, -0.55, -0.036), (0.0, 0.3826834, 0.0, 0.9238795))
+    position, orientation = compose(invert(pose), pose)
+    assert math.dist(position, (0, 0, 0)) < 1e-9
+    assert math.dist(orientation, (0, 0, 0, 1)) < 1e-6 or math.dist(orientation, (0, 0, 0, -1)) < 1e-6
 
 
 # --- grasp access: the scenario's kinds and a shelf board ---------------------------------------

@@ -63,13 +63,14 @@ def test_place_without_holding_fails_without_moving(free_scene) -> None:  # type
     assert ack.executions == 0
 
 
-def test_an_object_out_of_reach_is_no_ik(free_scene) -> None:  # type: ignore[no-untyped-def]
+def test_an_object_out_of_reach_is_a_motion_failure_before_any_execution(free_scene) -> None:  # type: ignore[no-untyped-def]
     # The right arm reaches nothing at the far left: stand g1 on the goal pad's far edge first.
     sim = free_scene.sim
     sim.p.resetBasePositionAndOrientation(sim.bodies.objects["g1"], (0.60, 0.66, -0.04), (0, 0, 0, 1),
                                           physicsClientId=sim.client)
     sim.step(30)
     ack = free_scene.execute(Task("pick", "g1", Arm.RIGHT))
+    # IK may find an arm pose that no path reaches: either answer is "out of reach", nothing moved
     assert ack.status in (AckStatus.NO_IK, AckStatus.NO_MOTION_PLAN)
     assert ack.executions == 0
 
