@@ -27,6 +27,11 @@ class Arm(str, Enum):
     LEFT = "left"
     RIGHT = "right"
 
+    @property
+    def other(self) -> Arm:
+        """The arm on the other side (a dual-arm robot: one definition for handovers and queries)."""
+        return Arm.RIGHT if self is Arm.LEFT else Arm.LEFT
+
 
 class ObjectSelector(str, Enum):
     """Which object a hyper-arc acts on.

@@ -7,25 +7,19 @@ validating a file takes a fraction of a second.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from enum import Enum
 from typing import Any
 
 from tmp_idan_cli.errors import Problem, SchemaError
 from tmp_idan_cli.schema.andor_text import read_andor
 from tmp_idan_cli.schema.domain import Domain
 from tmp_idan_cli.schema.domain_loader import LoadedDomain, domain_from_document
+from tmp_idan_cli.schema.file_kinds import FileKind, forced_kind, is_andor_text
 from tmp_idan_cli.schema.scenario import Box, Cylinder, ScenarioFile
 from tmp_idan_cli.schema.scenario_loader import LoadedScenario, scenario_from_document
 from tmp_idan_cli.schema.yaml_positions import load_yaml
 
 _SCENARIO_KEYS = ("objects", "clutter", "target")
 _DOMAIN_KEYS = ("hyper_arcs", "nodes", "virtual")
-
-
-class FileKind(str, Enum):
-    DOMAIN = "domain"
-    SCENARIO = "scenario"
-    ANDOR = "andor"
 
 
 @dataclass(frozen=True)
@@ -82,11 +76,11 @@ def _scenario_report(loaded: LoadedScenario) -> ValidationReport:
 def validate_path(path: str, format: str | None = None) -> ValidationReport:
     """Validate a domain, scenario or ANDOR file; raises ``InputError`` with every problem found.
 
-    ``format`` forces ``domain``, ``scenario`` or ``andor``; by default a ``.txt`` file is ANDOR text
+    ``format`` forces ``domain``, ``scenario`` or ``andor``; by default a ``.txt`` file (any case) is ANDOR text
     and a YAML file is a scenario if it has ``objects``/``clutter``/``target``, else a domain.
     """
-    kind = FileKind(format) if format is not None else None
-    if kind is FileKind.ANDOR or (kind is None and path.endswith(".txt")):
+    kind = forced_kind(format)
+    if kind is FileKind.ANDOR or (kind is None and is_andor_text(path)):
         return _domain_report(FileKind.ANDOR, read_andor(path))
     doc = load_yaml(path)
     if kind is None and isinstance(doc.data, dict):

@@ -79,7 +79,7 @@ def _giver_plans(tk: MotionToolkit, giver: Arm, taker: Arm, oid: str) -> list[Ha
 def handover(tk: MotionToolkit, task: Task) -> Acknowledgement:
     ep = Episode()
     giver, oid = task.arm, task.object_id
-    taker = task.to if isinstance(task.to, Arm) else (Arm.RIGHT if giver is Arm.LEFT else Arm.LEFT)
+    taker = task.to if isinstance(task.to, Arm) else giver.other
     tk.refresh()
     if tk.kb.held_by(giver) != oid:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {giver.value} arm does not hold {oid}")

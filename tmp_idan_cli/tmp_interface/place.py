@@ -7,7 +7,8 @@ from tmp_idan_cli.schema.domain import Place
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge
 from tmp_idan_cli.tmp_interface.place_search import PlacePlan, place_plans, spots_in
-from tmp_idan_cli.tmp_interface.recovery import free_the_hand, put_back_note, retreat_to_home, slipped
+from tmp_idan_cli.tmp_interface.hand_back import free_the_hand
+from tmp_idan_cli.tmp_interface.recovery import put_back_note, retreat_to_home, slipped
 
 MAX_PLANNED = 2  # motion queries per place before giving up
 

@@ -1,7 +1,8 @@
 """TMP interface: recovery after a failed place or handover: return to empty hands and the home pose.
 
 An object left in a hand would make every later pick by that arm fail, so a failed place or
-handover puts the object back, or on any free table spot.  If even that fails the object stays in
+handover puts the object back, or on any free table spot (``hand_back`` adds handing it to the
+other arm first, which needs the handover skill: kept apart so that no module cycle forms).  If even that fails the object stays in
 the hand and the domain's ``held_*`` entry hyper-arcs let the next graph resume from it.
 """
 
@@ -21,23 +22,6 @@ RETREAT_HEIGHT = 0.08
 def put_back_note(tk: MotionToolkit, oid: str) -> str:
     held = any(tk.kb.held_by(arm) == oid for arm in Arm)
     return "; still held" if held else "; put back where it was picked"
-
-
-def free_the_hand(tk: MotionToolkit, ep: Episode, arm: Arm, oid: str) -> None:
-    """Put the object back; if this arm cannot (it came by a handover), hand it back first."""
-    if put_back(tk, ep, arm, oid) or tk.kb.held_by(arm) != oid:
-        return
-    other = Arm.LEFT if arm is Arm.RIGHT else Arm.RIGHT
-    if tk.kb.held_by(other) is not None:
-        return
-    from tmp_idan_cli.tmp_interface.handover import handover  # handover itself puts back through here
-
-    back = handover(tk, Task("handover", oid, arm, other))
-    ep.attempts.extend(back.attempts)
-    ep.executions += back.executions
-    ep.execution_s += back.execution_s
-    if back.ok:
-        put_back(tk, ep, other, oid)
 
 
 def put_back(tk: MotionToolkit, ep: Episode, arm: Arm, oid: str) -> bool:

@@ -71,7 +71,7 @@ class BlockedQuery:
 def query_state(world: PlanningWorld, query: BlockedQuery) -> Iterator[None]:
     """The world as the query needs it (the object in hand), restored afterwards."""
     with world.saved():
-        other = Arm.RIGHT if query.arm is Arm.LEFT else Arm.LEFT
+        other = query.arm.other
         world.set_arm(other, query.other if query.other is not None else bm.home(other))
         if query.held is not None and query.attach_q is not None:
             world.set_arm(query.arm, query.attach_q)
@@ -159,7 +159,7 @@ class QueryDrawer:
         spec = rng.choice(self.candidates)
         arm = Arm.LEFT if spec.position[1] > 0 else Arm.RIGHT
         if abs(spec.position[1]) < 0.12 and rng.random() < 0.5:
-            arm = Arm.RIGHT if arm is Arm.LEFT else Arm.LEFT
+            arm = arm.other
         if self.shelf:
             heading = rng.uniform(-0.4, 0.4)
         elif self.scene == "packed":  # fingers into the lattice's holes, which lie at 0, 60 and 120 degrees
@@ -251,7 +251,7 @@ def draw_queries(world: PlanningWorld, scene: str, table_height: float, *, shelf
             for _ in range(ATTEMPTS_PER_QUERY):
                 query = drawer.draw(kind, rng, first_seed + len(out))
                 if query is not None:
-                    other = Arm.RIGHT if query.arm is Arm.LEFT else Arm.LEFT
+                    other = query.arm.other
                     query = dataclasses.replace(query, other=drawer.rest[other])
                     out.append(query)
                     found += 1

@@ -1,13 +1,14 @@
-"""CLI layer: the shared ``--format`` option and the loading of a graph file (YAML or ANDOR text)."""
+"""CLI layer: the shared ``--format`` option of the graph commands and their warnings."""
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any
 
 import click
 
-GRAPH_FORMATS = ("auto", "yaml", "andor")
+from tmp_idan_cli.schema.file_kinds import AUTO, GRAPH_FORMATS, load_graph_file
+
+__all__ = ["echo_warnings", "format_option", "load_graph_file"]
 
 
 def format_option(f: Any) -> Any:
@@ -15,25 +16,11 @@ def format_option(f: Any) -> Any:
         "--format",
         "file_format",
         type=click.Choice(GRAPH_FORMATS),
-        default="auto",
+        default=AUTO,
         show_default=True,
-        help="Input format: 'andor' is the original C++ system's text format (auto: by the .txt suffix).",
+        help="Input format: a domain YAML, or 'andor', the original C++ system's text format "
+             "(auto: ANDOR text by the .txt suffix, any case).",
     )(f)
-
-
-def is_andor(path: str, file_format: str) -> bool:
-    return file_format == "andor" or (file_format == "auto" and Path(path).suffix.lower() == ".txt")
-
-
-def load_graph_file(path: str, file_format: str, *, goal_required: bool = True) -> Any:
-    """A ``LoadedDomain`` from a domain YAML or an ANDOR text file; raises ``InputError``."""
-    if is_andor(path, file_format):
-        from tmp_idan_cli.schema.andor_text import read_andor
-
-        return read_andor(path, goal_required=goal_required)
-    from tmp_idan_cli.schema.domain_loader import load_domain
-
-    return load_domain(path, goal_required=goal_required)
 
 
 def echo_warnings(loaded: Any) -> None:

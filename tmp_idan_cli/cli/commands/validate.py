@@ -8,6 +8,7 @@ import click
 
 from tmp_idan_cli.cli.error_boundary import ExitCode, debug_option, exit_with
 from tmp_idan_cli.cli.output import echo_json
+from tmp_idan_cli.schema.file_kinds import ALL_FORMATS, AUTO
 
 
 def _summary_line(report: Any) -> str:
@@ -44,10 +45,10 @@ def _generated_lines(summary: dict[str, Any]) -> list[str]:
 @click.option(
     "--format",
     "file_format",
-    type=click.Choice(["auto", "domain", "scenario", "andor"]),
-    default="auto",
+    type=click.Choice(ALL_FORMATS),
+    default=AUTO,
     show_default=True,
-    help="Treat every file as this kind (auto: .txt is ANDOR text; YAML by its keys).",
+    help="Treat every file as this kind (auto: .txt, any case, is ANDOR text; YAML by its keys).",
 )
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object per file (valid, summary, problems).")
 @debug_option
@@ -69,7 +70,7 @@ def validate(files: tuple[str, ...], file_format: str, as_json: bool) -> None:
     failed = 0
     for path in files:
         try:
-            report = validate_path(path, None if file_format == "auto" else file_format)
+            report = validate_path(path, file_format)
         except InputError as error:
             failed += 1
             problems = error.problems + error.warnings
