@@ -21,9 +21,6 @@ from tmp_idan_cli.schema.domain import (
     Terminal,
 )
 
-# Selectors that choose (and bind) an object from the table, one candidate per object.
-BINDING_SELECTORS = frozenset({ObjectSelector.TARGET, ObjectSelector.OTHER, ObjectSelector.ANY})
-
 
 @dataclass(frozen=True, slots=True)
 class Arc:
@@ -42,7 +39,7 @@ class Arc:
 
     @property
     def binds(self) -> bool:
-        return self.selector in BINDING_SELECTORS
+        return self.selector is not None and self.selector.binds
 
 
 class AndOrGraph:

@@ -1,6 +1,6 @@
-"""Benchmarks: the paper's Fig. 3 histograms and the TP-vs-depth fit, as PNG files in ``--out``.
+"""Benchmarks: the paper's Fig. 5 histograms and the TP-vs-depth fit, as PNG files in ``--out``.
 
-Fig. 3 (a) total task-planning time, (b) motion-planning attempts and executions, (c) total
+Fig. 5 (a) total task-planning time, (b) motion-planning attempts and executions, (c) total
 execution time, each against the network depth d: one bar per run, runs sorted by d, each bar
 labelled with its object count and run, times in milliseconds when all are under a second.  A
 fourth figure plots TP against d (whole-number ticks) with its least-squares line and R², drawn

@@ -151,7 +151,8 @@ class KnowledgeBase:
             self._reach_cache[key] = self.reach_test(o, arm)
         return self._reach_cache[key]
 
-    # ----- ColumnSceneView: the same answers for many objects at once ---------------------------------
+    # ----- ColumnSceneView: the same answers for many objects in one call (a loop over the objects:
+    # the engine's column path costs no more here, and the cached IK answers stay per object) ---------
     def cost_column(self, term: CostTerm, object_ids: Sequence[str]) -> Sequence[float]:
         return [self.cost_term(term, o) for o in object_ids]
 

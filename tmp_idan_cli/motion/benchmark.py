@@ -2,7 +2,9 @@
 
 ``BoxWorld`` stands in for the PyBullet world where planning time is concerned: a box of joint
 limits, a wall across joint 0 with a window in joints 1 and 2 (the narrow passage) and a few
-blocks, and a busy-wait per check that imitates the measured ~60 us of a Baxter collision check.
+blocks, and a busy-wait per check that imitates a Baxter collision check (60 us by default: PyBullet's
+contact query near the home pose; a whole check at random configurations costs more, see
+``motion/planner.py``).
 Run ``python -m tmp_idan_cli.motion.benchmark`` for a short measurement.
 """
 

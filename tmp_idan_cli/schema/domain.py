@@ -45,6 +45,11 @@ class ObjectSelector(str, Enum):
     ANY = "any"
     HELD = "held"
 
+    @property
+    def binds(self) -> bool:
+        """Binds an object (``target``, ``other``, ``any``); ``held`` reuses the one bound before."""
+        return self is not ObjectSelector.HELD
+
 
 class CostTerm(str, Enum):
     """Scene quantities a hyper-arc cost may weigh (the paper's terms, plus distance to the target)."""

@@ -10,18 +10,12 @@ action wrong on every path is an error; wrong on some, a warning.
 
 from __future__ import annotations
 
-from typing import Protocol
-
 from tmp_idan_cli.errors import Problem, Severity
 from tmp_idan_cli.schema.domain import Action, Arm, Condition, Domain, HyperArc
+from tmp_idan_cli.schema.locator import Locator
 from tmp_idan_cli.schema.skill_catalogue import SKILL_CATALOGUE, After, Needs
 
 Holder = Arm | None
-
-
-class _Locator(Protocol):
-    def problem(self, path: tuple[str | int, ...], message: str, *, at_key: bool = False,
-                severity: Severity = Severity.ERROR) -> Problem: ...
 
 
 def _step(action: Action, holder: Holder) -> tuple[Holder, bool]:
@@ -73,7 +67,7 @@ def holders(domain: Domain) -> dict[str, set[Holder]]:
     return state
 
 
-def check_arms(domain: Domain, at: _Locator) -> list[Problem]:
+def check_arms(domain: Domain, at: Locator) -> list[Problem]:
     """Actions whose arm cannot (error) or may not (warning) hold the object when they run."""
     state = holders(domain)
     out: list[Problem] = []

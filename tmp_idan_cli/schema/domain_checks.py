@@ -16,7 +16,6 @@ Errors are what makes a graph wrong or unrunnable; warnings are legal but suspic
 from __future__ import annotations
 
 import difflib
-from typing import Protocol
 
 from tmp_idan_cli.errors import Problem, Severity
 from tmp_idan_cli.schema.domain import (
@@ -29,18 +28,10 @@ from tmp_idan_cli.schema.domain import (
     Terminal,
 )
 from tmp_idan_cli.schema.domain_arms import check_arms
+from tmp_idan_cli.schema.locator import Locator
 from tmp_idan_cli.schema.skill_catalogue import KNOWN_SKILLS, SKILL_CATALOGUE, Takes
-from tmp_idan_cli.schema.yaml_positions import KeyPath
 
-_BINDING = (ObjectSelector.TARGET, ObjectSelector.OTHER, ObjectSelector.ANY)
 _WARNING = Severity.WARNING
-
-
-class Locator(Protocol):
-    """Turns a key path into a positioned problem (a ``YamlDocument``, or the ANDOR reader's lines)."""
-
-    def problem(self, path: KeyPath, message: str, *, at_key: bool = False,
-                severity: Severity = Severity.ERROR) -> Problem: ...
 
 
 def _hint(name: str, known: list[str]) -> str:
@@ -72,7 +63,7 @@ def may_bind(domain: Domain) -> dict[str, bool]:
         for arc in domain.hyper_arcs.values():
             if arc.parent in node_binds:
                 continue
-            if arc.object in _BINDING or any(c in node_binds for c in arc.children):
+            if (arc.object is not None and arc.object.binds) or any(c in node_binds for c in arc.children):
                 node_binds.add(arc.parent)
                 changed = True
     return {name: any(c in node_binds for c in arc.children) for name, arc in domain.hyper_arcs.items()}
@@ -89,7 +80,7 @@ def check_domain(domain: Domain, at: Locator, *, goal_required: bool = True) -> 
     the earlier errors, not further mistakes.
     """
     problems = _check_references(domain, at) + _check_goal(domain, at)
-    if not any(p.message.startswith("unknown node") for p in problems):
+    if not _names_unknown_nodes(domain):
         # reachability and binding rest on the graph's references: on a broken graph they would
         # only repeat the unknown-node errors as consequences
         problems += _check_reachability(domain, at, goal_required)
@@ -101,6 +92,13 @@ def check_domain(domain: Domain, at: Locator, *, goal_required: bool = True) -> 
         problems += check_arms(domain, at)
     problems += _check_suspicious(domain, at)
     return problems
+
+
+def _names_unknown_nodes(domain: Domain) -> bool:
+    """Some hyper-arc's child or parent is neither a listed node nor the virtual node."""
+    known = set(domain.nodes) | ({domain.virtual} if domain.virtual is not None else set())
+    return any(arc.parent not in known or any(c not in known for c in arc.children)
+               for arc in domain.hyper_arcs.values())
 
 
 def _check_references(domain: Domain, at: Locator) -> list[Problem]:
@@ -258,7 +256,7 @@ def _check_suspicious(domain: Domain, at: Locator) -> list[Problem]:
         else:
             seen[key] = name
         resumes = any(c in (Condition.HELD_LEFT, Condition.HELD_RIGHT) for c in arc.when)
-        if arc.object in _BINDING and not arc.actions and not resumes:  # resuming from a full hand needs none
+        if arc.object is not None and arc.object.binds and not arc.actions and not resumes:  # resuming from a full hand needs none
             out.append(at.problem(("hyper_arcs", name, "object"), f"'{name}' binds an object but has no "
                                   "actions", severity=_WARNING))
     return out

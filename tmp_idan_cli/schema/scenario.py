@@ -122,8 +122,8 @@ class Limits(_Frozen):
     depth: Annotated[int, Field(strict=True, ge=1)] = 100  # augmented graphs grown at most
     motion_time_s: Positive = 1.0  # the paper's bound per motion query
     # validity checks per motion query: ends planning reproducibly (a wall-clock bound never does).
-    # None: the motion planner derives it from motion_time_s (``motion/planner.py``, ~8000 checks
-    # a second), so that the check budget, not the clock, ends a query.
+    # None: the motion planner derives it from motion_time_s (``motion/planner.py``'s
+    # CHECKS_PER_SECOND), so that the check budget, not the clock, ends a query.
     motion_checks: Annotated[int, Field(strict=True, ge=2)] | None = None
     # re-executions of a failed trajectory before acknowledging execution_failed
     execution_retries: Annotated[int, Field(strict=True, ge=0)] = 0

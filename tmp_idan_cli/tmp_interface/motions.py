@@ -41,7 +41,9 @@ class Episode:
 
 
 class MotionToolkit:
-    """Owns nothing; binds the planning world, the simulation and the planner settings for skills."""
+    """What the skills share: the planning world, the simulation and the planner settings (borrowed,
+    closed by the TMP interface), and the run's own memory of queries: their count (seeds), their
+    failures (budgets), the injected faults and where each object was picked from."""
 
     def __init__(self, world: PlanningWorld, sim: Simulation, kb: KnowledgeBase, *, planner: str, limits: Limits,
                  seed: int, cancel: Callable[[], bool] | None = None):

@@ -1,4 +1,4 @@
-"""CLI layer: ``tmp-idan bench`` — the paper's Table II sweep, Table I, Fig. 3 and a PDDL baseline."""
+"""CLI layer: ``tmp-idan bench`` — the paper's Table II sweep, Table I, Fig. 5 and a PDDL baseline."""
 
 from __future__ import annotations
 
@@ -80,13 +80,13 @@ class _Progress:
 def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], out_dir: Path, pddl: bool,
           pddl_depth: int, perception: str, workers: int, executor: str, scheduler: str | None,
           faults: dict[str, float] | None) -> None:
-    """Sweep object counts × runs and report the paper's Tables I and II and Fig. 3.
+    """Sweep object counts × runs and report the paper's Tables I and II and Fig. 5.
 
     Each run retrieves a target from generated clutter (the shipped scenarios/clutter-N.yaml
     settings, a seed per run) in its own worker process. One row per run goes to DIR/runs.csv and
     DIR/runs.json as soon as it finishes; an interrupted sweep keeps them and the same command
     resumes it. Prints Table II beside the paper's values, Table I per graph, the Fast Downward
-    baseline and the targets, and writes Fig. 3's histograms and the TP-vs-depth fit as PNG.
+    baseline and the targets, and writes Fig. 5's histograms and the TP-vs-depth fit as PNG.
 
     \b
     Examples:

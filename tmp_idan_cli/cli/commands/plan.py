@@ -88,7 +88,8 @@ class FaultsParam(click.ParamType):
 
 
 class _Cancel:
-    """Ctrl-C sets a flag the planner polls between tasks (OMPL's solve() cannot be interrupted)."""
+    """Ctrl-C sets a flag the planner polls between tasks, and a motion query's check budget polls
+    on every validity check, so even OMPL's solve() stops within one check."""
 
     def __init__(self) -> None:
         self.flag = threading.Event()
