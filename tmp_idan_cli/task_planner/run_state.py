@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 from contextlib import contextmanager
+from dataclasses import asdict, dataclass
 from typing import Callable, Iterator
 
 from tmp_idan_cli.andor.graph import AndOrGraph
@@ -13,6 +14,21 @@ from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.task_planner.costs import SceneTimer
 from tmp_idan_cli.task_planner.protocol import Acknowledgement
 from tmp_idan_cli.task_planner.result import MovedObject, PlanCounts, PlanResult, PlanStatus
+
+
+@dataclass
+class _Tally:
+    """The run's counts while they accumulate (``PlanCounts`` is their frozen form, with the graphs
+    and the scene's query time added at the end)."""
+
+    candidates_evaluated: int = 0
+    states_chosen: int = 0
+    tasks_sent: int = 0
+    motion_attempts: int = 0
+    motion_solved: int = 0
+    executions: int = 0
+    motion_planning_s: float = 0.0
+    execution_s: float = 0.0
 
 
 class EngineClock:
@@ -47,7 +63,7 @@ class RunState:
         self.clock = EngineClock()
         self.scene_timer = SceneTimer()
         self._observer = observer
-        self._counts: dict[str, float] = dict(PlanCounts().__dict__)
+        self._counts = _Tally()
         self._moved: list[tuple[str, list[Arm], int]] = []
         self._pushed: list[str] = []
         self._faults: dict[str, int] = {}
@@ -64,19 +80,19 @@ class RunState:
                 self._observer(event() if callable(event) else event)
 
     def count_candidates(self, n: int) -> None:
-        self._counts["candidates_evaluated"] += n
+        self._counts.candidates_evaluated += n
 
     def count_choice(self) -> None:
-        self._counts["states_chosen"] += 1
+        self._counts.states_chosen += 1
 
     def count_ack(self, graph: int, ack: Acknowledgement) -> None:
         c = self._counts
-        c["tasks_sent"] += 1
-        c["motion_attempts"] += len(ack.attempts)
-        c["motion_solved"] += sum(1 for a in ack.attempts if a.solved)
-        c["motion_planning_s"] += sum(a.time_s for a in ack.attempts)
-        c["executions"] += ack.executions
-        c["execution_s"] += ack.execution_s
+        c.tasks_sent += 1
+        c.motion_attempts += len(ack.attempts)
+        c.motion_solved += sum(1 for a in ack.attempts if a.solved)
+        c.motion_planning_s += sum(a.time_s for a in ack.attempts)
+        c.executions += ack.executions
+        c.execution_s += ack.execution_s
         for fault in ack.faults:
             self._faults[fault] = self._faults.get(fault, 0) + 1
         if ack.ok and ack.task.skill == "push":
@@ -98,8 +114,7 @@ class RunState:
         # The scene's answers were timed inside engine time; they are reported on their own.
         scene_s = self.scene_timer.spent_s
         engine_s = max(0.0, self.clock.stop() - scene_s)
-        values = {**self._counts, "graphs": network.depth, "scene_query_s": scene_s}
-        counts = PlanCounts(**values)  # type: ignore[arg-type]
+        counts = PlanCounts(graphs=network.depth, scene_query_s=scene_s, **asdict(self._counts))
         moved = tuple(MovedObject(o, tuple(arms), g) for o, arms, g in self._moved)
         return PlanResult(status, network, moved, counts, engine_s, target, message, tuple(self._pushed),
                           dict(sorted(self._faults.items())))
