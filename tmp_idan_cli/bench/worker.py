@@ -48,9 +48,7 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
 
 def _our_run(spec: RunSpec) -> dict[str, Any]:
     from tmp_idan_cli.planning import PlanOptions, plan_scenario
-    from tmp_idan_cli.world.quiet import set_debug
 
-    set_debug(False)
     loaded = load_run_scenario(spec)
     timeline = Timeline()
     with geometry_timed(timeline):

@@ -7,12 +7,13 @@ import os
 import sys
 from typing import Iterator
 
-# Set by the CLI's --debug (or TMP_IDAN_DEBUG=1) so native messages stay visible when diagnosing.
+# TMP_IDAN_DEBUG=1 (inherited by the bench's workers too), or ``tmp-idan plan/trace --debug``
+# through ``set_debug``, its one caller: native messages stay visible when diagnosing.
 DEBUG = os.environ.get("TMP_IDAN_DEBUG", "") not in ("", "0")
 
 
 def set_debug(flag: bool) -> None:
-    """The CLI's ``--debug``: let native output through from now on."""
+    """``plan``/``trace --debug`` (cli/commands/plan.py, the only writer): native output from now on."""
     global DEBUG
     DEBUG = flag
 
