@@ -61,7 +61,8 @@ def sigterm_as_interrupt() -> Iterator[None]:
 
 
 class Cancel:
-    """A flag the planner polls between tasks (OMPL's solve() cannot be interrupted)."""
+    """A flag the planner polls between tasks, and a motion query's check budget polls on every
+    validity check, so even OMPL's solve() stops within one check."""
 
     def __init__(self) -> None:
         self.flag = threading.Event()

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from tmp_idan_cli.errors import Problem, SemanticError
 from tmp_idan_cli.schema.domain import Domain
 from tmp_idan_cli.schema.domain_checks import check_domain
-from tmp_idan_cli.schema.file_kind import require_kind
+from tmp_idan_cli.schema.file_kinds import require_kind
 from tmp_idan_cli.schema.pydantic_problems import start_document, validate_document
 from tmp_idan_cli.schema.yaml_positions import YamlDocument, load_yaml, parse_yaml
 

@@ -140,8 +140,8 @@ class Limits(_Frozen):
     motion_time_s: Annotated[float, Field(strict=True, gt=0, le=600, allow_inf_nan=False)] = Field(
         1.0, description="bound per motion query, s (0..600; the paper's is 1)")
     # validity checks per motion query: ends planning reproducibly (a wall-clock bound never does).
-    # None: the motion planner derives it from motion_time_s (``motion/planner.py``, ~8000 checks
-    # a second), so that the check budget, not the clock, ends a query.
+    # None: the motion planner derives it from motion_time_s (``motion/planner.py``'s
+    # CHECKS_PER_SECOND), so that the check budget, not the clock, ends a query.
     motion_checks: Annotated[int, Field(strict=True, ge=2, le=100_000_000)] | None = Field(
         None, description="validity checks per motion query (2..1e8); default: derived from motion_time_s")
     # re-executions of a failed trajectory before acknowledging execution_failed

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from tmp_idan_cli.errors import FileMissingError, InputError, Problem, SchemaError, SemanticError, Severity
 from tmp_idan_cli.schema.clutter import TableFull, generate_clutter
 from tmp_idan_cli.schema.domain_loader import LoadedDomain, load_domain
-from tmp_idan_cli.schema.file_kind import require_kind
+from tmp_idan_cli.schema.file_kinds import require_kind
 from tmp_idan_cli.schema.input_file import require_regular_file
 from tmp_idan_cli.schema.problems import Collector
 from tmp_idan_cli.schema.pydantic_problems import start_document, validate_document
