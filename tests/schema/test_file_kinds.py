@@ -9,7 +9,8 @@ import pytest
 from schema_paths import FIXTURES
 
 from tmp_idan_cli.errors import InputError
-from tmp_idan_cli.schema.file_kinds import ALL_FORMATS, GRAPH_FORMATS, FileKind, is_andor_text, load_graph_file
+from tmp_idan_cli.schema.file_kinds import ALL_FORMATS, GRAPH_FORMATS, FileKind, is_andor_text
+from tmp_idan_cli.schema.graph_file import load_graph_file
 from tmp_idan_cli.schema.validate import validate_path
 
 SHARED = sorted((FIXTURES / "andor" / "shared").glob("*.txt"))[0]

@@ -159,8 +159,8 @@ def _checked_cost(reader: _Reader, line: _Line, token: int, path: KeyPath, cost:
 
 def _looks_like_yaml(file: str, header: _Line) -> bool:
     first = header.tokens[0]
-    return file.lower().endswith((".yaml", ".yml")) or first.endswith(":") or first in ("---", "%YAML") or (
-        first.startswith("#"))
+    # by the content, not the suffix: --format andor may be forced on any file name
+    return first.endswith(":") or first in ("---", "%YAML") or first.startswith("#")
 
 
 def _read_nodes(reader: _Reader, count: int) -> dict[str, Node]:

@@ -1,4 +1,4 @@
-"""Schema layer: the kinds of input file, how a file's kind is told, and loading a graph file.
+"""Schema layer: the kinds of input file and how a file's kind is told.
 
 One vocabulary for every ``--format`` option (``auto`` plus the kinds below) and one rule for ANDOR
 text (the ``.txt`` suffix, any case), shared by ``validate``, the graph commands and the drawings.
@@ -10,13 +10,10 @@ from __future__ import annotations
 
 from enum import Enum
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from tmp_idan_cli.errors import SchemaError
 from tmp_idan_cli.schema.yaml_positions import YamlDocument
-
-if TYPE_CHECKING:
-    from tmp_idan_cli.schema.domain_loader import LoadedDomain
 
 AUTO = "auto"
 ANDOR_SUFFIX = ".txt"
@@ -40,18 +37,6 @@ def is_andor_text(path: str) -> bool:
 def forced_kind(file_format: str | None) -> FileKind | None:
     """The kind a ``--format`` value forces; ``None`` (or ``auto``) leaves it to the file."""
     return None if file_format in (None, AUTO) else FileKind(file_format)
-
-
-def load_graph_file(path: str, file_format: str | None = AUTO, *, goal_required: bool = True) -> LoadedDomain:
-    """A domain YAML or an ANDOR text file (by ``file_format``, else by the suffix); raises ``InputError``."""
-    kind = forced_kind(file_format)
-    if kind is FileKind.ANDOR or (kind is None and is_andor_text(path)):
-        from tmp_idan_cli.schema.andor_text import read_andor
-
-        return read_andor(path, goal_required=goal_required)
-    from tmp_idan_cli.schema.domain_loader import load_domain
-
-    return load_domain(path, goal_required=goal_required)
 
 
 SCENARIO_KEYS = ("objects", "clutter", "target")

@@ -73,7 +73,7 @@ def hyper_arc_parents(run: dict[str, Any], run_file: Path | None = None, domain_
     is a set), so the drawing needs the domain.  A relative scenario path is tried from the working
     directory, then from the report's folder.
     """
-    from tmp_idan_cli.schema.file_kinds import load_graph_file
+    from tmp_idan_cli.schema.graph_file import load_graph_file
 
     if domain_file is not None:
         domain = load_graph_file(domain_file, "auto", goal_required=False).domain

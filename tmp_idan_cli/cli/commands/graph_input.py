@@ -6,7 +6,8 @@ from typing import Any
 
 import click
 
-from tmp_idan_cli.schema.file_kinds import AUTO, GRAPH_FORMATS, load_graph_file
+from tmp_idan_cli.schema.file_kinds import AUTO, GRAPH_FORMATS
+from tmp_idan_cli.schema.graph_file import load_graph_file
 
 __all__ = ["echo_warnings", "format_option", "load_graph_file"]
 
