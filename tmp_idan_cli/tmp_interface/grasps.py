@@ -19,6 +19,12 @@ from tmp_idan_cli.world.transforms import Pose, Vec3, axis, quat_from_axes
 # Tip-to-tip opening measured on the URDF's fingers; an object must fit with some slack either side.
 GRIPPER_OPENING = {Arm.LEFT: 0.0577, Arm.RIGHT: 0.0462}
 FIT_SLACK = 0.002
+# Each finger travels this far from closed to open (the URDF's prismatic limits), so a hand can be
+# pre-shaped: opened only to the object's width and PRESHAPE_SLACK either side, as Baxter's
+# position-controlled grippers allow.  Fully open, the fingers stand 10-16 mm farther out than
+# needed and a packed table has no room for them (measured on packed-20's last five objects).
+FINGER_TRAVEL = 0.020833
+PRESHAPE_SLACK = 0.005
 PAD_HALF_LENGTH = 0.021  # the paddle tips' half-extent across the approach
 PAD_CENTER_BACK = 0.015  # the pads' centre lies this far behind the gripper frame along the approach
 TOP_DEPTH = 0.02  # the gripper frame sits this far below an object's top in a top-down grasp
@@ -75,12 +81,13 @@ class Grasp:
     lift_pose: Pose
     heading: float  # the finger axis (top) or the approach (side) heading, for the record
     lift_via: tuple[Pose, ...] = ()  # waypoints between the grasp and the lift (out from under a shelf)
+    width: float | None = None  # the object's width across the fingers (None: open fully)
 
     def backed_off(self, distance: float) -> Grasp:
         """The same grasp with its pre-grasp ``distance`` back along the approach."""
         a, (x, y, z) = self.approach, self.pose[0]
         pre = ((x - a[0] * distance, y - a[1] * distance, z - a[2] * distance), self.pose[1])
-        return Grasp(self.kind, self.pose, pre, self.lift_pose, self.heading, self.lift_via)
+        return Grasp(self.kind, self.pose, pre, self.lift_pose, self.heading, self.lift_via, self.width)
 
     @property
     def lift_waypoints(self) -> tuple[Pose, ...]:
@@ -108,12 +115,21 @@ def _side_pose(center: Vec3, z: float, approach_heading: float, fingers_x_up: bo
     return (center[0] + fz[0] * PAD_CENTER_BACK, center[1] + fz[1] * PAD_CENTER_BACK, z), quat_from_axes(fx, fy, fz)
 
 
-def _with_pre_and_lift(kind: Literal["top", "side"], pose: Pose, heading: float) -> Grasp:
+def finger_preshape(arm: Arm, width: float | None) -> tuple[float, float] | None:
+    """Finger joint values that open the hand to ``width`` plus the slack either side (None: fully open)."""
+    if width is None:
+        return None
+    closed_gap = GRIPPER_OPENING[arm] - 2 * FINGER_TRAVEL
+    travel = min(FINGER_TRAVEL, max(0.0, (width + 2 * PRESHAPE_SLACK - closed_gap) / 2))
+    return (travel, -travel)  # the left finger opens toward +, the right toward - (URDF limits)
+
+
+def _with_pre_and_lift(kind: Literal["top", "side"], pose: Pose, heading: float, width: float | None = None) -> Grasp:
     a = axis(pose[1], 2)
     pre = ((pose[0][0] - a[0] * PRE_GRASP_BACKOFF, pose[0][1] - a[1] * PRE_GRASP_BACKOFF,
             pose[0][2] - a[2] * PRE_GRASP_BACKOFF), pose[1])
     lift = ((pose[0][0], pose[0][1], pose[0][2] + LIFT_HEIGHT), pose[1])
-    return Grasp(kind, pose, pre, lift, heading)
+    return Grasp(kind, pose, pre, lift, heading, width=width)
 
 
 def _exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, margin: float) -> float:
@@ -142,7 +158,8 @@ def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard)
     # The pre-grasp in front of the board, so the motion planner reaches open space and the
     # straight approach does the rest beneath the board (1 s of planning rarely threaded it).
     pre = max(PRE_GRASP_BACKOFF, _exit_distance(gx, gy, bx, by, board, SHELF_EXIT_MARGIN))
-    return Grasp(grasp.kind, grasp.pose, grasp.backed_off(pre).pre_pose, lift, grasp.heading, (raised, out))
+    return Grasp(grasp.kind, grasp.pose, grasp.backed_off(pre).pre_pose, lift, grasp.heading, (raised, out),
+                 grasp.width)
 
 
 def widths(spec: ObjectSpec, yaw: float) -> list[tuple[float, float]]:
@@ -169,7 +186,7 @@ def top_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm) -> list[Gra
         if not fits(arm, width):
             continue
         for h in (heading, heading + math.pi) if spec.shape == "box" else (heading,):
-            out.append(_with_pre_and_lift("top", _top_pose(center, top_z, depth, _wrap(h)), _wrap(h)))
+            out.append(_with_pre_and_lift("top", _top_pose(center, top_z, depth, _wrap(h)), _wrap(h), width))
     return out
 
 
@@ -226,7 +243,7 @@ def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_x
         for up in _rolls(arm, _wrap(heading - radial)):
             if (round(heading, 6), up) not in seen:
                 seen.add((round(heading, 6), up))
-                out.append(_with_pre_and_lift("side", _side_pose(center, z, heading, up), heading))
+                out.append(_with_pre_and_lift("side", _side_pose(center, z, heading, up), heading, width))
     return out
 
 

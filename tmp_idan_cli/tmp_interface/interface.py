@@ -143,6 +143,9 @@ class TmpInterface:
         motion = densify(path, resolution_of(world.space(arm)))
         found: list[str] = []
         with world.saved():
+            fingers = grasp.fingers(arm) if grasp is not None else None
+            if fingers is not None:  # the hand as the pick will shape it
+                world.set_fingers(arm, fingers)
             with world.touching_allowed(arm, target):
                 for q in motion:
                     found.extend(o for o in sorted(world.colliding_objects(arm, q)) if o != target)

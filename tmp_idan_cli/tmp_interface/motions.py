@@ -138,13 +138,18 @@ class MotionToolkit:
         return False
 
     def approach_and_close(self, episode: Episode, arm: Arm, path: Sequence[Sequence[float]],
-                           approach: Sequence[Sequence[float]], object_id: str) -> bool:
+                           approach: Sequence[Sequence[float]], object_id: str,
+                           fingers: tuple[float, float] | None = None) -> bool:
         """Go to the pre-grasp, approach slowly and close the fingers; whether they hold the object.
+
+        ``fingers`` pre-shapes the hand (opened only as wide as the grasp needs) before it moves.
 
         When they close on nothing the fingers are opened again and the knowledge base refreshed,
         so the caller only has to say what failed.
         """
         sim = self.sim
+        if fingers is not None:
+            self.timed(episode, lambda: sim.shape_gripper(arm, fingers))
         self.execute(episode, arm, path)
         self.execute(episode, arm, approach, slow=True)
         self.timed(episode, lambda: sim.close_gripper(arm))

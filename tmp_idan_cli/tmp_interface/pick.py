@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass
+from typing import Iterator
 
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
-from tmp_idan_cli.tmp_interface.grasps import SHORT_BACKOFFS, Grasp, GraspAccess, grasp_candidates
+from tmp_idan_cli.tmp_interface.grasps import SHORT_BACKOFFS, Grasp, GraspAccess, finger_preshape, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge, joint_distance
 
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
@@ -19,6 +21,19 @@ class GraspPlan:
     grasp: Grasp
     q_grasp: Config
     q_pre: Config
+
+    def fingers(self, arm: Arm) -> tuple[float, float] | None:
+        return finger_preshape(arm, self.grasp.width)
+
+
+@contextlib.contextmanager
+def preshaped(tk: MotionToolkit, arm: Arm, grasp: Grasp) -> Iterator[None]:
+    """The planning copy's hand opened as the pick will open it, for the checks inside."""
+    fingers = finger_preshape(arm, grasp.width)
+    with tk.world.saved():
+        if fingers is not None:
+            tk.world.set_fingers(arm, fingers)
+        yield
 
 
 def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozenset[int] = frozenset(),
@@ -34,15 +49,16 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
         q_grasp = tk.ik(arm, g.pose, start)
         if q_grasp is None:
             continue
-        if check:
-            with tk.world.touching_allowed(arm, object_id):
-                if not tk.valid(arm, q_grasp, ignored):
-                    continue
-        for grasp in (g, *(g.backed_off(d) for d in SHORT_BACKOFFS)):
-            q_pre = tk.ik(arm, grasp.pre_pose, q_grasp)
-            if q_pre is not None and (not check or tk.valid(arm, q_pre, ignored)):
-                plans.append(GraspPlan(grasp, q_grasp, q_pre))
-                break
+        with preshaped(tk, arm, g):
+            if check:
+                with tk.world.touching_allowed(arm, object_id):
+                    if not tk.valid(arm, q_grasp, ignored):
+                        continue
+            for grasp in (g, *(g.backed_off(d) for d in SHORT_BACKOFFS)):
+                q_pre = tk.ik(arm, grasp.pre_pose, q_grasp)
+                if q_pre is not None and (not check or tk.valid(arm, q_pre, ignored)):
+                    plans.append(GraspPlan(grasp, q_grasp, q_pre))
+                    break
     return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", joint_distance(start, gp.q_pre)))
 
 
@@ -85,11 +101,12 @@ def pick(tk: MotionToolkit, task: Task) -> Acknowledgement:
     start = tk.kb.arm_joints(arm)
     tried = 0
     for gp in plans:
-        lines = approach_and_lift(tk, gp, oid, arm)
-        if lines is None:
-            continue
-        tried += 1
-        path = tk.plan(ep, arm, start, gp.q_pre, f"pre-grasp {oid}")
+        with preshaped(tk, arm, gp.grasp):
+            lines = approach_and_lift(tk, gp, oid, arm)
+            if lines is None:
+                continue
+            tried += 1
+            path = tk.plan(ep, arm, start, gp.q_pre, f"pre-grasp {oid}")
         if path is not None:
             return _execute(tk, ep, task, gp, path, *lines)
         if tried >= MAX_PLANNED_GRASPS:
@@ -103,7 +120,7 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
     arm, oid, sim = task.arm, task.object_id, tk.sim
     o = tk.kb.obj(oid)
     tk.picked_from[oid] = (o.position[0], o.position[1], o.position[2] - o.spec.full_height / 2)
-    if not tk.approach_and_close(ep, arm, path, approach, oid):
+    if not tk.approach_and_close(ep, arm, path, approach, oid, gp.fingers(arm)):
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the fingers closed on nothing: {oid} moved")
     if tk.faults.strikes("grasp_miss"):
         # Injected: the fingers slid off; the hand opens and backs away, the object stays put.

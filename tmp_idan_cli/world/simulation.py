@@ -155,7 +155,11 @@ class Simulation(ClientQueries):
         return self.ix.upper[a], self.ix.lower[b]
 
     def open_gripper(self, arm: Arm, steps: int = 60) -> None:
-        for j, v in zip(self.ix.finger_joints(arm), self._finger_open(arm)):
+        self.shape_gripper(arm, self._finger_open(arm), steps)
+
+    def shape_gripper(self, arm: Arm, values: Sequence[float], steps: int = 60) -> None:
+        """Command the two finger joints to ``values`` (a pre-shaped, partly open hand)."""
+        for j, v in zip(self.ix.finger_joints(arm), values):
             self._targets[j] = v
         self.step(steps)
 
