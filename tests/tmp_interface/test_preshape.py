@@ -27,9 +27,9 @@ def test_a_preshaped_hand_opens_to_the_width_and_the_slack_either_side() -> None
     assert finger_preshape(Arm.LEFT, None) is None
 
 
-# A 3 cm box with a neighbour 22 mm from each face: the left hand fully open puts its 13.5 mm
+# A 3 cm box with a neighbour 26 mm from each face: the left hand fully open puts its 13.5 mm
 # fingers 14 mm out from the faces, into the neighbours; opened to the box's width it fits.
-_C, _D = (0.66, 0.08), 0.03 + 0.022
+_C, _D = (0.66, 0.08), 0.03 + 0.026
 BOXED = SceneSpec(
     objects=(ObjectSpec("c", "box", _C, size=(0.03, 0.03, 0.12), color="red"),)
     + tuple(ObjectSpec(f"n{i}", "box", (_C[0] + dx * _D, _C[1] + dy * _D), size=(0.03, 0.03, 0.12))

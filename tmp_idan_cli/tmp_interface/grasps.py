@@ -25,6 +25,10 @@ FIT_SLACK = 0.002
 # needed and a packed table has no room for them (measured on packed-20's last five objects).
 FINGER_TRAVEL = 0.020833
 PRESHAPE_SLACK = 0.005
+# The planning copy checks the hand this much wider still on each side, so a pre-shaped finger
+# never passes a neighbour closer than that: without it packed-20's picks, now squeezed between
+# neighbours, knocked six objects off the table, the target among them.
+PRESHAPE_CHECK_MARGIN = 0.004
 PAD_HALF_LENGTH = 0.021  # the paddle tips' half-extent across the approach
 PAD_CENTER_BACK = 0.015  # the pads' centre lies this far behind the gripper frame along the approach
 TOP_DEPTH = 0.02  # the gripper frame sits this far below an object's top in a top-down grasp
@@ -115,12 +119,15 @@ def _side_pose(center: Vec3, z: float, approach_heading: float, fingers_x_up: bo
     return (center[0] + fz[0] * PAD_CENTER_BACK, center[1] + fz[1] * PAD_CENTER_BACK, z), quat_from_axes(fx, fy, fz)
 
 
-def finger_preshape(arm: Arm, width: float | None) -> tuple[float, float] | None:
-    """Finger joint values that open the hand to ``width`` plus the slack either side (None: fully open)."""
+def finger_preshape(arm: Arm, width: float | None, margin: float = 0.0) -> tuple[float, float] | None:
+    """Finger joint values that open the hand to ``width`` plus the slack (and ``margin``) either side.
+
+    None for no width: the hand opens fully.
+    """
     if width is None:
         return None
     closed_gap = GRIPPER_OPENING[arm] - 2 * FINGER_TRAVEL
-    travel = min(FINGER_TRAVEL, max(0.0, (width + 2 * PRESHAPE_SLACK - closed_gap) / 2))
+    travel = min(FINGER_TRAVEL, max(0.0, (width + 2 * (PRESHAPE_SLACK + margin) - closed_gap) / 2))
     return (travel, -travel)  # the left finger opens toward +, the right toward - (URDF limits)
 
 

@@ -13,7 +13,7 @@ from tmp_idan_cli.perception.protocol import FirstSeen, PerceptionSettings, make
 from tmp_idan_cli.perception.scene_perception import ObjectObservation, ScenePerception
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
-from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
+from tmp_idan_cli.tmp_interface.grasps import PRESHAPE_CHECK_MARGIN, GraspAccess, finger_preshape, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge, joint_distance
 from tmp_idan_cli.tmp_interface.pick import GraspPlan, grasp_plans
 from tmp_idan_cli.tmp_interface.skills import SKILLS
@@ -143,7 +143,7 @@ class TmpInterface:
         motion = densify(path, resolution_of(world.space(arm)))
         found: list[str] = []
         with world.saved():
-            fingers = grasp.fingers(arm) if grasp is not None else None
+            fingers = finger_preshape(arm, grasp.grasp.width, PRESHAPE_CHECK_MARGIN) if grasp is not None else None
             if fingers is not None:  # the hand as the pick will shape it
                 world.set_fingers(arm, fingers)
             with world.touching_allowed(arm, target):

@@ -9,7 +9,14 @@ from typing import Iterator
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
-from tmp_idan_cli.tmp_interface.grasps import SHORT_BACKOFFS, Grasp, GraspAccess, finger_preshape, grasp_candidates
+from tmp_idan_cli.tmp_interface.grasps import (
+    PRESHAPE_CHECK_MARGIN,
+    SHORT_BACKOFFS,
+    Grasp,
+    GraspAccess,
+    finger_preshape,
+    grasp_candidates,
+)
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge, joint_distance
 
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
@@ -28,8 +35,8 @@ class GraspPlan:
 
 @contextlib.contextmanager
 def preshaped(tk: MotionToolkit, arm: Arm, grasp: Grasp) -> Iterator[None]:
-    """The planning copy's hand opened as the pick will open it, for the checks inside."""
-    fingers = finger_preshape(arm, grasp.width)
+    """The planning copy's hand opened as the pick will open it (and a margin wider), for the checks inside."""
+    fingers = finger_preshape(arm, grasp.width, PRESHAPE_CHECK_MARGIN)
     with tk.world.saved():
         if fingers is not None:
             tk.world.set_fingers(arm, fingers)
