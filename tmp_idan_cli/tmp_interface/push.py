@@ -166,8 +166,11 @@ def _push_plans(tk: MotionToolkit, arm: Arm, oid: str) -> list[PushPlan]:
     fp = footprint_of(o.spec, o.yaw)
     others = [(footprint_of(s.spec, s.yaw), (s.position[0], s.position[1])) for s in tk.kb.observation.objects.values()
               if s.id != oid and s.location is Location.TABLE]
-    target = tk.kb.obj(scene.target)
-    target_xy = (target.position[0], target.position[1]) if target.location is Location.TABLE and oid != scene.target else None
+    target_xy = None  # the target unseen yet (camera) or off the table: any way onto free table
+    if oid != scene.target and tk.kb.knows(scene.target):
+        target = tk.kb.obj(scene.target)
+        if target.location is Location.TABLE:
+            target_xy = (target.position[0], target.position[1])
     table = scene.table
     xs = (table.center[0] - table.size[0] / 2, table.center[0] + table.size[0] / 2)
     ys = (table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2)
