@@ -333,3 +333,33 @@ def test_injected_faults_are_events_and_counted() -> None:
     assert result.faults_injected == {"grasp_miss": 2}
     faults = [e for e in events if type(e).__name__ == "FaultInjected"]
     assert [(e.graph, e.kind) for e in faults] == [(0, "grasp_miss"), (1, "grasp_miss")]  # type: ignore[attr-defined]
+
+
+class FallingScene(TableScene):
+    """The target falls off the table while the first graph's object is moved (``LossReport``)."""
+
+    def __init__(self, *args: object, **kwargs: object):
+        super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+        self.fallen: set[str] = set()
+
+    def lost(self, object_id: str) -> bool:
+        return object_id in self.fallen
+
+
+def test_a_target_that_fell_ends_the_run_instead_of_growing_graphs_to_the_limit() -> None:
+    scene = FallingScene("red", _terms("b1", "b2"))
+    target_fails = [("pick", "red", "left", NO_PLAN), ("pick", "red", "right", NO_PLAN)]
+
+    class KnockingExecutor(ScriptedExecutor):
+        def execute(self, task: Task) -> Acknowledgement:
+            ack = super().execute(task)
+            if task.skill == "place":  # storing b1 knocked the target over
+                scene.fallen.add("red")
+                scene.on_table.remove("red")
+            return ack
+
+    executor = KnockingExecutor(scene, [*target_fails, *_store_left("b1")])
+    result = run_plan(pick_only_domain(), scene, executor, depth_limit=10)
+    assert result.status is PlanStatus.TARGET_LOST and not result.solved
+    assert result.depth == 1 and [m.object_id for m in result.rearranged] == ["b1"]
+    assert executor.script == []  # nothing more was tried once the target was gone

@@ -102,6 +102,10 @@ class KnowledgeBase:
     def location(self, object_id: str) -> Location:
         return self.obj(object_id).location
 
+    def lost(self, object_id: str) -> bool:
+        """The task planner's ``LossReport``: the object fell (off the table, or onto its side)."""
+        return self.knows(object_id) and self.location(object_id) is Location.FALLEN
+
     def held_by(self, arm: Arm) -> str | None:
         return self.observation.arms[arm].holding
 

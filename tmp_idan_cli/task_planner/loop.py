@@ -18,6 +18,7 @@ actions all come from the compiled ``AndOrGraph``; nothing here knows about clut
       dead end             → a graph that made progress and then ran out of candidates excludes
                             its first choice from the following graphs until one reaches a terminal
       depth limit          → DEPTH_LIMIT;  cancellation / Ctrl-C → INTERRUPTED
+      target lost          → TARGET_LOST: before growing, a target that fell ends the run
 
 A graph "made progress" once any task in it succeeded (the robot changed the configuration); a
 hyper-arc of several actions that fails part-way has made progress even though its parent is not
@@ -37,7 +38,8 @@ from tmp_idan_cli.schema.domain import Domain, Place, Terminal
 from tmp_idan_cli.task_planner import events as ev
 from tmp_idan_cli.task_planner.feasible import Candidate, FeasibleSet, next_feasible_states
 from tmp_idan_cli.task_planner.optimal import next_optimal_state
-from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, ObjectChoiceHint, SceneView, Task, TaskExecutor
+from tmp_idan_cli.task_planner.protocol import (Acknowledgement, AckStatus, LossReport, ObjectChoiceHint, SceneView, Task,
+                                                TaskExecutor)
 from tmp_idan_cli.task_planner.result import PlanResult, PlanStatus
 from tmp_idan_cli.task_planner.run_state import RunState, target_arms
 from tmp_idan_cli.task_planner.selection import choice_hint, get_strategy
@@ -149,6 +151,8 @@ class _Run:
         while True:
             if self.cancel():
                 return PlanStatus.INTERRUPTED, "cancelled"
+            if reason is not None and isinstance(self.scene, LossReport) and self.scene.lost(target):
+                return PlanStatus.TARGET_LOST, f"target {target!r} fell off the table or over: no skill can take it"
             if not self.network.can_grow:
                 limit = self.network.depth_limit
                 return PlanStatus.DEPTH_LIMIT, f"depth limit {limit} reached with the target not retrieved"

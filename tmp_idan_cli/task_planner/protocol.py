@@ -109,6 +109,16 @@ class BlockerSource(Protocol):
         """Object ids, any order; ids no longer on the table are ignored."""
 
 
+@runtime_checkable
+class LossReport(Protocol):
+    """Optional, on the ``SceneView``: whether an object is lost to the robot (fell off the table or
+    lies on its side, where no grasp of ours takes it). A lost target ends the run: growing more
+    graphs on that configuration could only repeat what no skill can do."""
+
+    def lost(self, object_id: str) -> bool:
+        """True once the object is out of every skill's reach for good."""
+
+
 class TaskExecutor(Protocol):
     """The TMP interface as the task planner sees it."""
 

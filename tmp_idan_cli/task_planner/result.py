@@ -19,6 +19,7 @@ class PlanStatus(str, Enum):
     NO_FEASIBLE_STATE = "no_feasible_state"
     STORAGE_FULL = "storage_full"  # an object found no room in storage nor on the table's buffers
     INTERRUPTED = "interrupted"  # cancelled (Ctrl-C); the result holds what was done so far
+    TARGET_LOST = "target_lost"  # the target fell off the table or over: no skill can take it now
     TARGET_NOT_SEEN = "target_not_seen"  # perception: camera never saw the target, even with the table cleared
 
 
