@@ -4,7 +4,7 @@
 domain: ../domains/baxter-clutter.yaml
 seed: 164                           # planner seed (OMPL's RNG): runs reproduce
 description: Retrieve a target from 64 objects with side grasps only (the paper's setting).
-limits: {depth: 100, motion_time_s: 1.0}
+limits: {depth: 30, motion_time_s: 1.0}  # not solved yet (README, "Dense runs"): 30 graphs bound the wait
 grasps: [side]                      # the paper's grasps: horizontal, from the side
 clutter:
   count: 64
