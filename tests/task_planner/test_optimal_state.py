@@ -72,8 +72,29 @@ def test_choice_hint_asks_the_first_blocker_source() -> None:
     assert choice_hint(plain, blocking) == ObjectChoiceHint(preferred=("b2",))
 
 
+def test_fewest_follows_the_sequence_in_order_the_target_last() -> None:
+    feasible = _feasible(clutter_domain(), TableScene("red", TERMS))
+    fewest = STRATEGIES["fewest"]
+    # b1 is the dearest by the domain's costs, and the target the cheapest: the sequence decides.
+    hint = ObjectChoiceHint(preferred=("b1", "b3", "red"))
+    assert next_optimal_state(feasible, frozenset(), fewest, hint) == Candidate("pick_other_left", "b1", 11.2)
+    every_b1 = {(c.hyper_arc, c.object_id) for c in feasible if c.object_id == "b1"}
+    assert next_optimal_state(feasible, every_b1, fewest, hint).object_id == "b3"
+    assert next_optimal_state(feasible, frozenset(), fewest, ObjectChoiceHint()) == next_optimal_state(feasible)
+
+
+def test_choice_hint_asks_the_strategys_own_source() -> None:
+    class Ordered:
+        def fewest_order(self) -> list[str]:
+            return ["b2", "red"]
+
+    assert choice_hint(TableScene("red", TERMS), Ordered(), method=STRATEGIES["fewest"].source) == \
+        ObjectChoiceHint(preferred=("b2", "red"))
+    assert choice_hint(Ordered()) == ObjectChoiceHint()  # it is no BlockerSource
+
+
 def test_strategy_registry() -> None:
-    assert set(STRATEGIES) == {"paper", "blockers"}
+    assert set(STRATEGIES) == {"paper", "blockers", "fewest"}
     assert get_strategy("paper") is STRATEGIES["paper"] and not STRATEGIES["paper"].uses_hint
-    with pytest.raises(ValueError, match="unknown selection strategy 'greedy' \\(known: blockers, paper\\)"):
+    with pytest.raises(ValueError, match="unknown selection strategy 'greedy' \\(known: blockers, fewest, paper\\)"):
         get_strategy("greedy")

@@ -13,6 +13,8 @@ from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from tmp_idan_cli.task_planner.selection import STRATEGIES
+
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 Positive = Annotated[float, Field(strict=True, gt=0, allow_inf_nan=False)]
 Fraction = Annotated[float, Field(strict=True, ge=0, le=1)]
@@ -145,11 +147,9 @@ class Faults(_Frozen):
         default=None, description="Seed of the fault generator; default: the scenario's seed.")
 
 
-class Selection(str, Enum):
-    """How the object to move is chosen: the paper's cost only, or blockers of the target first."""
-
-    PAPER = "paper"
-    BLOCKERS = "blockers"
+# How the object to move is chosen.  Built from the selection registry (the one list of names),
+# which is light to import: ``validate`` stays free of the simulator.
+Selection = Enum("Selection", {name.upper(): name for name in STRATEGIES}, type=str)  # type: ignore[misc]
 
 
 def _check_color(value: Any) -> Any:

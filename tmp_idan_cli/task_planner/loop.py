@@ -231,7 +231,7 @@ class _Run:
         if not self.strategy.uses_hint:
             return ObjectChoiceHint()
         start = time.perf_counter()
-        hint = choice_hint(self.scene, self.executor)
+        hint = choice_hint(self.scene, self.executor, method=self.strategy.source)
         self.state.scene_timer.spent_s += time.perf_counter() - start
         return hint
 

@@ -3,9 +3,14 @@
 A strategy ranks candidates; the best-ranked is chosen, ties going to declaration order then object
 id.  ``paper`` uses the domain's costs alone (the paper's cost function).  ``blockers`` puts first
 the candidates whose object the geometric side reports as obstructing the target, then falls back
-on the domain's costs — the object-selection heuristic the paper names as future work.  The report
-comes from the optional ``BlockerSource`` protocol (``protocol.py``), so a ``SceneView`` or
-``TaskExecutor`` need not implement it; without a source, ``blockers`` behaves as ``paper``.
+on the domain's costs — the object-selection heuristic the paper names as future work.  ``fewest``
+follows a shortest sequence of removals that frees the target (the blocking relation and its search,
+``knowledge/blocking.py``): the candidate whose object comes first on it wins.  The reports come
+from optional sources (``BlockerSource`` in ``protocol.py``, or a ``fewest_order()`` method), so a
+``SceneView`` or ``TaskExecutor`` need not implement them; without a source, both behave as ``paper``.
+
+This registry is the one list of selections: ``--selection`` in plan, trace and bench and the
+scenario's ``selection:`` key are checked against it.  Keep it free of heavy imports.
 """
 
 from __future__ import annotations
@@ -24,8 +29,9 @@ Rank = Callable[[Sequence["str | None"], Sequence[float]], Sequence[Any]]
 class SelectionStrategy:
     name: str
     description: str
-    uses_hint: bool  # whether the loop should ask a BlockerSource before each choice
+    uses_hint: bool  # whether the loop should ask a source before each choice
     make_rank: Callable[[ObjectChoiceHint], Rank | None]
+    source: str = "blockers"  # the method of the scene or executor that fills the hint
 
 
 def _by_cost(hint: ObjectChoiceHint) -> Rank | None:
@@ -39,10 +45,22 @@ def _blockers_first(hint: ObjectChoiceHint) -> Rank | None:
     return lambda objects, costs: [(o not in preferred, c) for o, c in zip(objects, costs)]
 
 
+def _in_order(hint: ObjectChoiceHint) -> Rank | None:
+    if not hint.preferred:
+        return None
+    place = {o: i for i, o in enumerate(hint.preferred)}
+    last = len(place)
+    return lambda objects, costs: [(place.get(o, last) if o is not None else last, c) for o, c in zip(objects, costs)]
+
+
 STRATEGIES: dict[str, SelectionStrategy] = {
     "paper": SelectionStrategy("paper", "the domain's costs (the paper's cost function)", False, _by_cost),
     "blockers": SelectionStrategy(
         "blockers", "objects obstructing the target first, then the domain's costs", True, _blockers_first
+    ),
+    "fewest": SelectionStrategy(
+        "fewest", "the next object on a shortest sequence of removals freeing the target, then the domain's costs",
+        True, _in_order, source="fewest_order",
     ),
 }
 
@@ -55,10 +73,10 @@ def get_strategy(name: str) -> SelectionStrategy:
         raise ValueError(f"unknown selection strategy {name!r} (known: {known})") from None
 
 
-def choice_hint(*sources: object) -> ObjectChoiceHint:
-    """Ask the first source that implements ``BlockerSource``; none → an empty hint."""
+def choice_hint(*sources: object, method: str = "blockers") -> ObjectChoiceHint:
+    """Ask the first source that implements ``method`` (``BlockerSource`` by default); none → an empty hint."""
     for source in sources:
-        blockers = getattr(source, "blockers", None)  # cheaper than isinstance on a Protocol
-        if callable(blockers):
-            return ObjectChoiceHint(preferred=tuple(blockers()))
+        report = getattr(source, method, None)  # cheaper than isinstance on a Protocol
+        if callable(report):
+            return ObjectChoiceHint(preferred=tuple(report()))
     return ObjectChoiceHint()

@@ -13,6 +13,8 @@ from tmp_idan_cli.perception.protocol import FirstSeen, PerceptionSettings, make
 from tmp_idan_cli.perception.scene_perception import ObjectObservation, ScenePerception
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
+from tmp_idan_cli.knowledge.blocking import BlockingRelation, complete, explore, fewest_removal
+from tmp_idan_cli.tmp_interface.grasp_blockers import GraspBlockerCache
 from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge, joint_distance
 from tmp_idan_cli.tmp_interface.pick import GraspPlan, grasp_plans
@@ -57,6 +59,7 @@ class TmpInterface:
             self.close()
             raise
         self._blockers_cache: tuple[tuple[object, ...], list[str]] | None = None
+        self.grasp_blockers = GraspBlockerCache(self.toolkit)
 
     def __enter__(self) -> TmpInterface:
         return self
@@ -107,6 +110,26 @@ class TmpInterface:
         if self._blockers_cache is None or self._blockers_cache[0] != key:
             self._blockers_cache = (key, self.blocking_objects(self.scene.target))
         return list(self._blockers_cache[1])
+
+    def fewest_order(self) -> list[str]:
+        """The ``fewest`` selection's source: the objects to move, in order, on a shortest sequence
+        that frees the target, then the target; empty when the target is not on the table or when
+        nothing known frees it (the domain's costs decide then)."""
+        target = self.scene.target
+        on_table = self.grasp_blockers.begin()
+        if target not in on_table:
+            return []
+        order = fewest_removal(target, self.grasp_blockers.blockers_of, on_table)
+        return [] if order is None else [*order, target]
+
+    def blocking_relation(self, target: str, *, every_object: bool = False) -> BlockingRelation | None:
+        """Which objects block which grasp: the target and what is transitively in its way (or, with
+        ``every_object``, all objects on the table); ``None`` if the target is not on the table."""
+        on_table = self.grasp_blockers.begin()
+        if target not in on_table:
+            return None
+        build = complete if every_object else explore
+        return build(target, self.grasp_blockers.blockers_of, on_table)
 
     def blocking_objects(self, target: str) -> list[str]:
         """Objects in the way of the target's least obstructed grasp, nearest along the motion first.

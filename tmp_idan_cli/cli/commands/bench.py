@@ -10,8 +10,9 @@ import click
 from tmp_idan_cli.cli.commands.plan import FaultsParam
 from tmp_idan_cli.cli.error_boundary import debug_option
 from tmp_idan_cli.cli.output import console
+from tmp_idan_cli.task_planner.selection import STRATEGIES
 
-_SELECTIONS = ("paper", "blockers")
+_SELECTIONS = tuple(STRATEGIES)  # the registry's names; 'both' is paper and blockers, 'all' every one
 _DEFAULT_OBJECTS = "4,8,15,20,30,42,49,64"  # Table II's counts (bench/runs.py: TABLE_II_OBJECTS)
 
 
@@ -26,10 +27,11 @@ def _ints(ctx: click.Context, param: click.Parameter, value: str) -> tuple[int, 
 
 
 def _selections(ctx: click.Context, param: click.Parameter, value: str) -> tuple[str, ...]:
-    names = _SELECTIONS if value == "both" else tuple(v.strip() for v in value.split(",") if v.strip())
+    aliases = {"both": ("paper", "blockers"), "all": _SELECTIONS}
+    names = aliases.get(value) or tuple(v.strip() for v in value.split(",") if v.strip())
     unknown = [n for n in names if n not in _SELECTIONS]
     if unknown or not names:
-        raise click.BadParameter(f"expected {', '.join(_SELECTIONS)}, a comma list of them, or 'both'")
+        raise click.BadParameter(f"expected {', '.join(_SELECTIONS)}, a comma list of them, 'both' (paper, blockers) or 'all'")
     return tuple(dict.fromkeys(names))
 
 

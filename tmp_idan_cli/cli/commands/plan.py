@@ -10,6 +10,7 @@ import click
 from tmp_idan_cli.cli.error_boundary import ExitCode, debug_enabled, debug_option, exit_with
 from tmp_idan_cli.cli.output import console, echo_json, progress_console
 from tmp_idan_cli.motion.planners import DEFAULT_PLANNER, PLANNERS
+from tmp_idan_cli.task_planner.selection import STRATEGIES
 
 
 _visual_options = [  # see a run: tmp_idan_cli/visual/
@@ -29,8 +30,9 @@ def _run_options(f: Callable[..., Any]) -> Callable[..., Any]:
         ),
         click.option(
             "--selection",
-            type=click.Choice(["paper", "blockers"]),
-            help="Which object to move: the paper's cost function, or obstructing objects first. "
+            type=click.Choice(list(STRATEGIES)),
+            help="Which object to move: the paper's cost function (paper), obstructing objects first "
+            "(blockers), or the next on a shortest sequence of removals freeing the target (fewest). "
             "Default: the scenario's 'selection'.",
         ),
         click.option(
