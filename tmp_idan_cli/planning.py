@@ -129,6 +129,7 @@ def plan_scenario(
         result = target_not_seen(result, tmpi.perception)
         scene = final_scene(tmpi.truth, scenario.target)
         perception = tmpi.perception.quality()
+        decisions = tuple(tmpi.decisions_s)
         for watcher in watchers:
             watcher.finish(result.solved)
     return RunReport(
@@ -141,6 +142,7 @@ def plan_scenario(
         events=tuple(log.events),
         wall_s=time.perf_counter() - started,
         perception=perception,
+        decisions_s=decisions,
     )
 
 

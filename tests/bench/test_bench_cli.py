@@ -20,7 +20,7 @@ def test_bench_is_registered() -> None:
 def test_a_small_sweep_writes_rows_tables_and_plots(tmp_path: Path) -> None:
     out = tmp_path / "bench"
     runner = CliRunner()
-    result = runner.invoke(cli, ["bench", "--objects", "4,8", "--runs", "1", "--out", str(out)],
+    result = runner.invoke(cli, ["bench", "--objects", "4,8", "--runs", "1", "--profile", "scatter", "--workers", "1", "--out", str(out)],
                            catch_exceptions=False)
     assert result.exit_code == 0, result.output
 
@@ -47,7 +47,7 @@ def test_a_small_sweep_writes_rows_tables_and_plots(tmp_path: Path) -> None:
     for stem in ("table_ii_paper", "table_i", "pddl_comparison"):  # the tables as files too
         assert (out / f"{stem}.md").read_text().startswith("# ") and (out / f"{stem}.csv").stat().st_size > 0
 
-    again = runner.invoke(cli, ["bench", "--objects", "4,8", "--runs", "1", "--out", str(out)],
+    again = runner.invoke(cli, ["bench", "--objects", "4,8", "--runs", "1", "--profile", "scatter", "--workers", "1", "--out", str(out)],
                           catch_exceptions=False)
     assert again.exit_code == 0, again.output
     assert "0 runs in" in again.output and "(2 resumed)" in again.output
@@ -56,6 +56,7 @@ def test_a_small_sweep_writes_rows_tables_and_plots(tmp_path: Path) -> None:
 
 def test_bad_options_are_input_errors(tmp_path: Path) -> None:
     runner = CliRunner()
-    for args in (["--objects", "4,x"], ["--selection", "cheapest"], ["--scheduler", "tcp://x:1"]):
+    for args in (["--objects", "4,x"], ["--selection", "cheapest"], ["--scheduler", "tcp://x:1"],
+                 ["--grasps", "diagonal"], ["--layout", "heap"], ["--profile", "tidy"]):
         result = runner.invoke(cli, ["bench", *args, "--out", str(tmp_path)])
         assert result.exit_code == 2, (args, result.output)

@@ -82,6 +82,6 @@ def test_a_faulty_sweep_is_keyed_apart_from_a_clean_one() -> None:
     faulty = sweep_runs([4], 2, 0, ["paper"], pddl=False, faults={"slip": 0.05, "grasp_miss": 0.3})
     assert [s.seed for s in clean] == [s.seed for s in faulty]  # the same scenarios
     assert {s.key for s in clean}.isdisjoint({s.key for s in faulty})
-    assert faulty[0].key[-1] == "grasp_miss=0.3,slip=0.05"
+    assert faulty[0].key[5] == "grasp_miss=0.3,slip=0.05"
     old_row = {"objects": 4, "run": 0, "seed": clean[0].seed, "selection": "paper"}  # before --faults
     assert row_key(old_row) == clean[0].key

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
+from tmp_idan_cli.bench.profiles import MINIMUM_MAX_OBJECTS, SceneAxes
 from tmp_idan_cli.schema.scenario_loader import LoadedScenario
 
 TABLE_II_OBJECTS: tuple[int, ...] = (4, 8, 15, 20, 30, 42, 49, 64)
@@ -36,12 +37,14 @@ class RunSpec:
     scenarios_dir: str = str(SCENARIOS_DIR)
     perception: str = "truth"  # truth | camera (the PDDL baseline always runs on truth)
     faults: tuple[tuple[str, float], ...] = ()  # --faults, sorted (kind, probability) pairs
+    axes: SceneAxes = SceneAxes()  # the profile's layout and grasps (bench/profiles.py)
+    minimum: bool = False  # also compute the exhaustive minimum number of objects to move
 
     @property
-    def key(self) -> tuple[int, int, int, str, str, str]:
+    def key(self) -> tuple[int, int, int, str, str, str, str]:
         """Rows with the same key are the same run: a resumed sweep skips them."""
         return (self.objects, self.run, self.seed, self.selection, self.perception,
-                faults_label(dict(self.faults)))
+                faults_label(dict(self.faults)), self.axes.label)
 
 
 def faults_label(faults: dict[str, float]) -> str:
@@ -56,12 +59,12 @@ def run_seed(base_seed: int, objects: int, run: int) -> int:
 
 def sweep_runs(objects: Sequence[int], runs: int, base_seed: int, selections: Sequence[str],
                pddl: bool = True, pddl_depth: int = 1, perception: str = "truth",
-               faults: dict[str, float] | None = None) -> list[RunSpec]:
+               faults: dict[str, float] | None = None, axes: SceneAxes = SceneAxes()) -> list[RunSpec]:
     """All runs of a sweep; the PDDL baseline runs once per scenario, with the first selection."""
     injected = tuple(sorted((faults or {}).items()))
     return [
         RunSpec(n, r, run_seed(base_seed, n, r), sel, pddl=pddl and i == 0, pddl_depth=pddl_depth,
-                perception=perception, faults=injected)
+                perception=perception, faults=injected, axes=axes, minimum=n <= MINIMUM_MAX_OBJECTS)
         for n in objects for r in range(runs) for i, sel in enumerate(selections)
     ]
 
@@ -74,17 +77,20 @@ def base_file(objects: int, scenarios_dir: str | Path = SCENARIOS_DIR) -> Path:
 def load_run_scenario(spec: RunSpec) -> LoadedScenario:
     """The run's scenario: the base file's settings, ``spec.objects`` objects, the run's seed."""
     from tmp_idan_cli.schema.clutter import generate_clutter
-    from tmp_idan_cli.schema.scenario import Clutter, Selection
+    from tmp_idan_cli.schema.scenario import Clutter, GraspKind, Layout, Selection
     from tmp_idan_cli.schema.scenario_loader import load_scenario
 
     loaded = load_scenario(str(base_file(spec.objects, spec.scenarios_dir)))
     base = loaded.scenario
     clutter = (base.clutter or Clutter(count=spec.objects)).model_copy(update={"count": spec.objects,
                                                                                "seed": spec.seed})
+    if spec.axes.layout is not None:
+        clutter = clutter.model_copy(update={"layout": Layout(spec.axes.layout)})
+    grasps = tuple(GraspKind(g) for g in spec.axes.grasps) if spec.axes.grasps else base.grasps
     # The generator raises TableFull for an impossible count; the sweep reports that run as failed.
     generated = generate_clutter(clutter, spec.seed, base.table)
     scenario = base.model_copy(update={
         "seed": spec.seed, "clutter": clutter, "objects": generated.objects, "target": generated.target,
-        "selection": Selection(spec.selection),
+        "selection": Selection(spec.selection), "grasps": grasps,
     })
     return dataclasses.replace(loaded, scenario=scenario, path=f"clutter-{spec.objects} run {spec.run}")

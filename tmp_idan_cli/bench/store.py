@@ -30,21 +30,22 @@ CSV_COLUMNS: tuple[str, ...] = (
     "pddl_step_search_median_ms", "pddl_step_total_median_ms", "pddl_objects_removed", "pddl_removed",
     "pddl_geometry_s", "perception", "perception_position_error_median_mm", "perception_position_error_max_mm",
     "perception_size_error_median_mm", "perception_size_error_max_mm", "perception_seen_at_start",
-    "perception_observation_s", "error",
+    "perception_observation_s", "scene", "objects_pushed", "minimum", "from_minimum", "decisions",
+    "decision_median_s", "decision_max_s", "error",
 )
 
 # fields that measure time or memory: they differ between two runs of the same seed by nature
 TIMING_SUFFIXES = ("_s", "_ms", "_mb")
 
 
-RowKey = tuple[int, int, int, str, str, str]
+RowKey = tuple[int, int, int, str, str, str, str]
 
 
 def row_key(row: dict[str, Any]) -> RowKey:
     # Rows written before the camera existed ran with the truth perception; rows written before
     # --faults existed have no "faults": they ran without any.
     return (int(row["objects"]), int(row["run"]), int(row["seed"]), str(row["selection"]),
-            str(row.get("perception", "truth")), str(row.get("faults", "")))
+            str(row.get("perception", "truth")), str(row.get("faults", "")), str(row.get("scene", "")))
 
 
 def without_timings(value: Any) -> Any:

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any, Callable, Protocol, Sequence
 
 from tmp_idan_cli.bench.executors import EXECUTORS
+from tmp_idan_cli.bench.profiles import SceneAxes
 from tmp_idan_cli.bench.runs import RunSpec, sweep_runs
 from tmp_idan_cli.bench.store import RowStore, row_key
 
@@ -36,6 +37,7 @@ class SweepOptions:
     scheduler: str | None = None
     perception: str = "truth"
     faults: dict[str, float] | None = None  # --faults: injected failures in every run
+    axes: SceneAxes = SceneAxes()  # --profile / --layout / --grasps (bench/profiles.py)
 
 
 @dataclass
@@ -50,7 +52,7 @@ class SweepResult:
 def plan_sweep(options: SweepOptions, store: RowStore) -> tuple[list[RunSpec], int]:
     """The runs still to do and how many were already done."""
     specs = sweep_runs(options.objects, options.runs, options.seed, options.selections,
-                       options.pddl, options.pddl_depth, options.perception, options.faults)
+                       options.pddl, options.pddl_depth, options.perception, options.faults, options.axes)
     todo = [s for s in specs if not store.has(s.key)]
     return todo, len(specs) - len(todo)
 
@@ -78,5 +80,5 @@ def run_sweep(options: SweepOptions, progress: SweepProgress | None = None,
 def selected_rows(rows: list[dict[str, Any]], options: SweepOptions) -> list[dict[str, Any]]:
     """The rows of this sweep's runs (the output directory may hold other sweeps' rows too)."""
     keys = {s.key for s in sweep_runs(options.objects, options.runs, options.seed, options.selections,
-                                      perception=options.perception, faults=options.faults)}
+                                      perception=options.perception, faults=options.faults, axes=options.axes)}
     return [r for r in rows if row_key(r) in keys]

@@ -29,9 +29,14 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
     """One row of the sweep; a run that raises becomes a row with ``status: error`` and the reason."""
     started = time.perf_counter()
     row: dict[str, Any] = {"objects": spec.objects, "run": spec.run, "seed": spec.seed, "selection": spec.selection,
-                           "perception": spec.perception, "faults": faults_label(dict(spec.faults))}
+                           "perception": spec.perception, "faults": faults_label(dict(spec.faults)),
+                           "scene": spec.axes.label}
     try:
+        if spec.minimum:
+            row.update(_minimum(spec))
         row.update(_our_run(spec))
+        if row.get("minimum") is not None:
+            row["from_minimum"] = row["objects_rearranged"] + row["objects_pushed"] - row["minimum"]
         row["peak_rss_mb"] = peak_rss_mb()
     except Exception as error:  # a failed run is a result to report, not the end of the sweep
         row.update(status="error", solved=False, error=f"{type(error).__name__}: {error}",
@@ -90,6 +95,9 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
         "executions": c.executions,
         "execution_s": c.execution_s,
         "plan_wall_s": report.wall_s,
+        "decisions": len(report.decisions_s),
+        "decision_median_s": statistics.median(report.decisions_s) if report.decisions_s else None,
+        "decision_max_s": max(report.decisions_s, default=None),
         **perception_columns(report.perception),
         "graphs": [
             {"engine_s": g.engine_s, "search_s": g.search_s, "geometry_s": g.geometry_s, "attempts": g.attempts,
@@ -97,6 +105,17 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
             for g in graphs
         ],
     }
+
+
+def _minimum(spec: RunSpec) -> dict[str, Any]:
+    """The exhaustive minimum of objects to move on the run's scene, before anything moves
+    (collision queries only, truth perception); ``None`` when no set of picks frees the target."""
+    from tmp_idan_cli.tmp_interface.interface import TmpInterface
+
+    started = time.perf_counter()
+    with TmpInterface(load_run_scenario(spec).scenario) as tmpi:
+        minimum = tmpi.fewest_objects()
+    return {"minimum": minimum, "minimum_s": time.perf_counter() - started}
 
 
 def perception_columns(quality: dict[str, Any] | None) -> dict[str, Any]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from dataclasses import replace
 from typing import Any, Callable, Sequence
 
@@ -13,7 +14,7 @@ from tmp_idan_cli.perception.protocol import FirstSeen, PerceptionSettings, make
 from tmp_idan_cli.perception.scene_perception import ObjectObservation, ScenePerception
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
-from tmp_idan_cli.knowledge.blocking import BlockingRelation, complete, explore, fewest_removal
+from tmp_idan_cli.knowledge.blocking import BlockingRelation, complete, exhaustive_minimum, explore, fewest_removal
 from tmp_idan_cli.tmp_interface.grasp_blockers import GraspBlockerCache
 from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge, joint_distance
@@ -60,6 +61,7 @@ class TmpInterface:
             raise
         self._blockers_cache: tuple[tuple[object, ...], list[str]] | None = None
         self.grasp_blockers = GraspBlockerCache(self.toolkit)
+        self.decisions_s: list[float] = []  # each fewest_order's time, for the bench
 
     def __enter__(self) -> TmpInterface:
         return self
@@ -115,12 +117,21 @@ class TmpInterface:
         """The ``fewest`` selection's source: the objects to move, in order, on a shortest sequence
         that frees the target, then the target; empty when the target is not on the table or when
         nothing known frees it (the domain's costs decide then)."""
+        started = time.perf_counter()
         target = self.scene.target
         on_table = self.grasp_blockers.begin()
-        if target not in on_table:
-            return []
-        order = fewest_removal(target, self.grasp_blockers.blockers_of, on_table)
+        order = fewest_removal(target, self.grasp_blockers.blockers_of, on_table) if target in on_table else None
+        self.decisions_s.append(time.perf_counter() - started)
         return [] if order is None else [*order, target]
+
+    def fewest_objects(self) -> int | None:
+        """The exhaustive minimum number of objects to move before the target can be taken (None:
+        no set does it by picks); for small scenes only (``knowledge/blocking.py``)."""
+        relation = self.blocking_relation(self.scene.target, every_object=True)
+        if relation is None:
+            return None
+        minimum = exhaustive_minimum(relation)
+        return None if minimum is None else len(minimum)
 
     def blocking_relation(self, target: str, *, every_object: bool = False) -> BlockingRelation | None:
         """Which objects block which grasp: the target and what is transitively in its way (or, with

@@ -56,6 +56,7 @@ class RunReport:
     events: Sequence[ev.PlanEvent] = ()
     wall_s: float = 0.0
     perception: dict[str, Any] | None = None  # which perception ran and, for the camera, its measured quality
+    decisions_s: Sequence[float] = ()  # each selection query's time (blockers, fewest), for the bench
 
     @property
     def rearranged(self) -> list[str]:

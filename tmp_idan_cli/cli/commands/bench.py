@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
@@ -9,6 +10,7 @@ import click
 
 from tmp_idan_cli.cli.commands.plan import FaultsParam
 from tmp_idan_cli.cli.error_boundary import debug_option
+from tmp_idan_cli.bench.profiles import DEFAULT_PROFILE, GRASP_KINDS, LAYOUTS, PROFILES, scene_axes
 from tmp_idan_cli.cli.output import console
 from tmp_idan_cli.task_planner.selection import STRATEGIES
 
@@ -33,6 +35,15 @@ def _selections(ctx: click.Context, param: click.Parameter, value: str) -> tuple
     if unknown or not names:
         raise click.BadParameter(f"expected {', '.join(_SELECTIONS)}, a comma list of them, 'both' (paper, blockers) or 'all'")
     return tuple(dict.fromkeys(names))
+
+
+def _grasps(ctx: click.Context, param: click.Parameter, value: str | None) -> tuple[str, ...] | None:
+    if value is None:
+        return None
+    kinds = tuple(dict.fromkeys(v.strip() for v in value.split(",") if v.strip()))
+    if not kinds or any(k not in GRASP_KINDS for k in kinds):
+        raise click.BadParameter(f"expected grasp kinds from {', '.join(GRASP_KINDS)}, comma-separated, e.g. side")
+    return kinds
 
 
 class _Progress:
@@ -63,7 +74,13 @@ class _Progress:
 @click.option("--seed", type=int, default=0, show_default=True, help="Base seed: a run's seed derives from it, "
               "the object count and the run index.")
 @click.option("--selection", default="paper", show_default=True, callback=_selections,
-              help="Object choice: paper, blockers, or 'both' to compare them on the same scenarios.")
+              help=f"Object choice: {', '.join(_SELECTIONS)}, a comma list, 'both' (paper, blockers) or 'all', "
+              "to compare them on the same scenarios.")
+@click.option("--profile", type=click.Choice(list(PROFILES)), default=DEFAULT_PROFILE, show_default=True,
+              help="The tables: paper-like (packed, side grasps only: the paper's degree of clutter) or scatter "
+              "(the shipped clutter-N.yaml tables).")
+@click.option("--layout", type=click.Choice(LAYOUTS), help="Override the profile's clutter layout.")
+@click.option("--grasps", callback=_grasps, help="Override the profile's grasp kinds, e.g. side or top,side.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=Path("bench-out"),
               show_default=True, help="Directory for runs.csv, runs.json and the plots; a re-run resumes it.")
 @click.option("--pddl/--no-pddl", default=True, show_default=True,
@@ -73,13 +90,15 @@ class _Progress:
 @click.option("--perception", type=click.Choice(["truth", "camera"]), default="truth", show_default=True,
               help="How our runs know the scene: the simulator's truth, or the head camera (its errors and "
               "time per observation become columns).")
-@click.option("--workers", type=click.IntRange(1), default=1, show_default=True, help="Runs in parallel.")
+@click.option("--workers", type=click.IntRange(1), default=os.cpu_count() or 1, show_default="the number of cores",
+              help="Runs in parallel.")
 @click.option("--executor", type=click.Choice(["process", "dask"]), default="process", show_default=True,
               help="Local worker processes, or a Dask distributed cluster.")
 @click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address (default: a LocalCluster).")
 @click.option("--faults", type=FaultsParam(), help="Inject failures in every run, e.g. grasp_miss=0.3,slip=0.05.")
 @debug_option
-def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], out_dir: Path, pddl: bool,
+def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], profile: str,
+          layout: str | None, grasps: tuple[str, ...] | None, out_dir: Path, pddl: bool,
           pddl_depth: int, perception: str, workers: int, executor: str, scheduler: str | None,
           faults: dict[str, float] | None) -> None:
     """Sweep object counts × runs and report the paper's Tables I and II and Fig. 3.
@@ -106,7 +125,7 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
     if scheduler is not None and executor != "dask":
         raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
     options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler,
-                           perception, faults)
+                           perception, faults, scene_axes(profile, layout, grasps))
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     try:
         with Progress(*columns, console=progress_console()) as live:
