@@ -28,3 +28,23 @@ def test_the_axes_reach_the_scenario_and_the_key() -> None:
     assert plain.clutter.layout.value == "scatter" and [g.value for g in plain.grasps] == ["top", "side"]
     row = {"objects": 8, "run": 0, "seed": spec.seed, "selection": "fewest", "scene": paper_like.label}
     assert row_key(row) == spec.key
+
+
+def test_the_selections_table_sets_each_selection_beside_the_minimum_and_the_paper() -> None:
+    from tmp_idan_cli.bench.selections import HEADER, comparison_data
+
+    def row(selection: str, run: int, moved: int, minimum: int | None, decision: float | None) -> dict:
+        return {"objects": 8, "run": run, "selection": selection, "status": "solved", "solved": True, "d": moved + 1,
+                "objects_rearranged": moved, "objects_pushed": 0, "minimum": minimum,
+                "from_minimum": None if minimum is None else moved - minimum, "decision_median_s": decision,
+                "decision_max_s": decision}
+
+    rows = [row("paper", 0, 4, 1, None), row("paper", 1, 2, 1, None),
+            row("fewest", 0, 1, 1, 0.2), row("fewest", 1, 2, None, 0.4)]
+    header, body = comparison_data(rows)
+    assert header == HEADER
+    lines = {line[1]: dict(zip(header, line)) for line in body}
+    assert lines["paper"]["re-arranged"] == "3.00" and lines["paper"]["within one of minimum"] == "1/2"
+    assert lines["paper"]["re-arranged (paper)"] != ""  # Table II has 8 objects
+    assert lines["fewest"]["from minimum"] == "0.00" and lines["fewest"]["within one of minimum"] == "1/1"
+    assert lines["fewest"]["decision median (s)"] == "0.300" and lines["paper"]["decision median (s)"] == ""

@@ -8,6 +8,7 @@ from typing import Any, Iterable
 
 from tmp_idan_cli.bench import summary as s
 from tmp_idan_cli.bench.paper import TABLE_I, TABLE_II
+from tmp_idan_cli.bench.selections import comparison_data, render_comparison
 from tmp_idan_cli.bench.targets import check_targets
 
 
@@ -30,6 +31,7 @@ def render_all(console: Any, rows: list[dict[str, Any]], sweep_wall_s: float | N
         render_pddl(console, rows)
     if len({r["selection"] for r in rows}) > 1:
         render_heuristics(console, rows)
+        render_comparison(console, rows)
     render_targets(console, rows, sweep_wall_s)
     errors = [r for r in rows if r.get("status") == "error"]
     for r in errors:
@@ -179,6 +181,9 @@ def write_tables(rows: list[dict[str, Any]], out: Any) -> list[Any]:
         tables.append((f"table_ii_{selection}", f"Table II — selection '{selection}' (the paper's values beside)",
                        table_ii_data(chosen)))
     tables.append(("table_i", "Table I — per augmented graph", table_i_data([r for r in rows if r["selection"] == "paper"] or rows)))
+    if len({r["selection"] for r in rows}) > 1:
+        tables.append(("selections", "Selections side by side, same scenes (the paper's re-arranged beside)",
+                       comparison_data(rows)))
     if any("pddl_total_s" in r for r in rows):
         tables.append(("pddl_comparison", "Fast Downward replanning after every action, same scenarios", pddl_data(rows)))
     written = []
