@@ -9,14 +9,15 @@ from tmp_idan_cli.bench.store import row_key
 
 def test_the_default_profile_is_the_papers_clutter() -> None:
     axes = PROFILES[DEFAULT_PROFILE]
-    assert (DEFAULT_PROFILE, axes.layout, axes.grasps) == ("paper-like", "packed", ("side",))
+    assert (DEFAULT_PROFILE, axes.layout, axes.grasps) == ("paper-like", None, ("side",))
     assert PROFILES["scatter"] == SceneAxes() and SceneAxes().label == ""  # old rows stay resumable
     assert scene_axes("scatter", grasps=("side",)).label == "grasps=side"
     assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side"
+    assert scene_axes("paper-like", layout="packed", grasps=("top", "side")).label == "layout=packed grasps=top+side"
 
 
 def test_the_axes_reach_the_scenario_and_the_key() -> None:
-    paper_like = PROFILES["paper-like"]
+    paper_like = scene_axes("paper-like", layout="packed")
     spec, = sweep_runs((8,), 1, 0, ("fewest",), pddl=False, axes=paper_like)
     scatter, = sweep_runs((8,), 1, 0, ("fewest",), pddl=False)
     assert spec.key != scatter.key and spec.seed == scatter.seed

@@ -1,10 +1,11 @@
 """Benchmarks: the sweep's scene profiles — which tables the runs retrieve their targets from.
 
-``paper-like`` reproduces the paper's degree of clutter: its object counts, 3 runs each, packed
-tables (a lattice grown from the target, 8-12 mm gaps) and side grasps only, as the authors'
-system grasps (one horizontal approach per arm); it is the default, so Table II's d and
-re-arranged columns compare like for like.  ``scatter`` is the shipped ``clutter-N.yaml`` tables
-(random scatter around the target, top and side grasps), which block the target far less.
+``paper-like`` approaches the paper's degree of clutter: its object counts, 3 runs each, the
+shipped ``clutter-N.yaml`` tables (objects gathered around the target) with side grasps only, as
+the authors' system grasps (one horizontal approach per arm, like ``side-only-64``); it is the
+default.  ``scatter`` is the same tables with top and side grasps, which block the target far
+less.  A packed lattice with side grasps is no profile: a side grasp needs about 25 mm free on
+both sides, so on 8-12 mm gaps no pick frees anything (8 objects: d = 100, nothing moved, 260 s).
 ``--layout`` and ``--grasps`` override a profile's axes.
 """
 
@@ -31,7 +32,7 @@ class SceneAxes:
 
 
 PROFILES: dict[str, SceneAxes] = {
-    "paper-like": SceneAxes(layout="packed", grasps=("side",)),
+    "paper-like": SceneAxes(grasps=("side",)),
     "scatter": SceneAxes(),
 }
 DEFAULT_PROFILE = "paper-like"

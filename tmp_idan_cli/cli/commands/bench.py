@@ -77,8 +77,8 @@ class _Progress:
               help=f"Object choice: {', '.join(_SELECTIONS)}, a comma list, 'both' (paper, blockers) or 'all', "
               "to compare them on the same scenarios.")
 @click.option("--profile", type=click.Choice(list(PROFILES)), default=DEFAULT_PROFILE, show_default=True,
-              help="The tables: paper-like (packed, side grasps only: the paper's degree of clutter) or scatter "
-              "(the shipped clutter-N.yaml tables).")
+              help="The tables: paper-like (the clutter-N.yaml tables, side grasps only: the paper's setting) or "
+              "scatter (the same tables, top and side grasps).")
 @click.option("--layout", type=click.Choice(LAYOUTS), help="Override the profile's clutter layout.")
 @click.option("--grasps", callback=_grasps, help="Override the profile's grasp kinds, e.g. side or top,side.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=Path("bench-out"),
