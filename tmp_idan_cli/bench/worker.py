@@ -35,7 +35,7 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
         if spec.minimum:
             row.update(_minimum(spec))
         row.update(_our_run(spec))
-        if row.get("minimum") is not None:
+        if row.get("minimum") is not None and row.get("solved"):  # a failed run's moves say nothing
             row["from_minimum"] = row["objects_rearranged"] + row["objects_pushed"] - row["minimum"]
         row["peak_rss_mb"] = peak_rss_mb()
     except Exception as error:  # a failed run is a result to report, not the end of the sweep
