@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
@@ -9,11 +10,11 @@ import click
 
 from tmp_idan_cli.cli.commands.plan import FaultsParam
 from tmp_idan_cli.cli.error_boundary import debug_option
+from tmp_idan_cli.bench.profiles import DEFAULT_PROFILE, GRASP_KINDS, LAYOUTS, PROFILES, scene_axes
 from tmp_idan_cli.cli.output import console
 from tmp_idan_cli.task_planner.selection import STRATEGIES
 
-# the selection registry feeds the choices; "both" compares every strategy on the same scenarios
-_SELECTIONS = tuple(STRATEGIES)
+_SELECTIONS = tuple(STRATEGIES)  # the registry's names; 'both' is paper and blockers, 'all' every one
 _DEFAULT_OBJECTS = "4,8,15,20,30,42,49,64"  # Table II's counts (bench/runs.py: TABLE_II_OBJECTS)
 _MAX_OBJECTS = 200  # the clutter generator's limit (schema/scenario.py: Clutter.count)
 
@@ -31,7 +32,8 @@ def _ints(ctx: click.Context, param: click.Parameter, value: str) -> tuple[int, 
 
 
 def _selections(ctx: click.Context, param: click.Parameter, value: str) -> tuple[str, ...]:
-    return _SELECTIONS if value == "both" else (value,)
+    aliases = {"both": ("paper", "blockers"), "all": _SELECTIONS}
+    return aliases.get(value, (value,))
 
 
 def _require_bench_extra(pddl: bool, executor: str) -> None:
@@ -52,6 +54,15 @@ def _reject_empty(ctx: click.Context, param: click.Parameter, value: str) -> Pat
     if not value.strip():
         raise click.BadParameter("expected a folder for the results, not an empty name")
     return Path(value)
+
+
+def _grasps(ctx: click.Context, param: click.Parameter, value: str | None) -> tuple[str, ...] | None:
+    if value is None:
+        return None
+    kinds = tuple(dict.fromkeys(v.strip() for v in value.split(",") if v.strip()))
+    if not kinds or any(k not in GRASP_KINDS for k in kinds):
+        raise click.BadParameter(f"expected grasp kinds from {', '.join(GRASP_KINDS)}, comma-separated, e.g. side")
+    return kinds
 
 
 class _Progress:
@@ -81,9 +92,14 @@ class _Progress:
               help="Runs per object count; each run has its own seed, hence its own target location.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Base seed: a run's seed derives from it, "
               "the object count and the run index.")
-@click.option("--selection", type=click.Choice([*_SELECTIONS, "both"]), default="paper", show_default=True,
-              callback=_selections, help="Object choice (as plan's --selection), or 'both' to compare them "
-              "on the same scenarios.")
+@click.option("--selection", type=click.Choice([*_SELECTIONS, "both", "all"]), default="paper", show_default=True,
+              callback=_selections, help="Object choice (as plan's --selection), 'both' (paper and blockers) or "
+              "'all' to compare them on the same scenarios.")
+@click.option("--profile", type=click.Choice(list(PROFILES)), default=DEFAULT_PROFILE, show_default=True,
+              help="The tables: paper-like (the clutter-N.yaml tables, side grasps only: the paper's setting) or "
+              "scatter (the same tables, top and side grasps).")
+@click.option("--layout", type=click.Choice(LAYOUTS), help="Override the profile's clutter layout.")
+@click.option("--grasps", callback=_grasps, help="Override the profile's grasp kinds, e.g. side or top,side.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), default="bench-out", callback=_reject_empty,
               show_default=True, help="Directory for runs.csv, runs.json and the plots; a re-run resumes it.")
 @click.option("--pddl/--no-pddl", default=True, show_default=True,
@@ -93,13 +109,15 @@ class _Progress:
 @click.option("--perception", type=click.Choice(["truth", "camera"]), default="truth", show_default=True,
               help="How our runs know the scene: the simulator's truth, or the head camera (its errors and "
               "time per observation become columns).")
-@click.option("--workers", type=click.IntRange(1, 256), default=1, show_default=True, help="Runs in parallel.")
+@click.option("--workers", type=click.IntRange(1, 256), default=os.cpu_count() or 1,
+              show_default="the number of cores", help="Runs in parallel.")
 @click.option("--executor", type=click.Choice(["process", "dask"]), default="process", show_default=True,
               help="Local worker processes, or a Dask distributed cluster.")
 @click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address (default: a LocalCluster).")
 @click.option("--faults", type=FaultsParam(), help="Inject failures in every run, e.g. grasp_miss=0.3,slip=0.05.")
 @debug_option
-def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], out_dir: Path, pddl: bool,
+def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], profile: str,
+          layout: str | None, grasps: tuple[str, ...] | None, out_dir: Path, pddl: bool,
           pddl_depth: int, perception: str, workers: int, executor: str, scheduler: str | None,
           faults: dict[str, float] | None) -> None:
     """Sweep object counts × runs and report the paper's Tables I and II and Fig. 5.
@@ -130,7 +148,7 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
         raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
     _require_bench_extra(pddl, executor)
     options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler,
-                           perception, faults)
+                           perception, faults, scene_axes(profile, layout, grasps))
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     try:
         with Progress(*columns, console=progress_console()) as live:

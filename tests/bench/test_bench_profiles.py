@@ -1,0 +1,51 @@
+"""The sweep's scene profiles: paper-like tables by default, the axes in each row's key and scenario."""
+
+from __future__ import annotations
+
+from tmp_idan_cli.bench.profiles import DEFAULT_PROFILE, MINIMUM_MAX_OBJECTS, PROFILES, SceneAxes, scene_axes
+from tmp_idan_cli.bench.runs import load_run_scenario, sweep_runs
+from tmp_idan_cli.bench.store import row_key
+
+
+def test_the_default_profile_is_the_papers_clutter() -> None:
+    axes = PROFILES[DEFAULT_PROFILE]
+    assert (DEFAULT_PROFILE, axes.layout, axes.grasps) == ("paper-like", None, ("side",))
+    assert PROFILES["scatter"] == SceneAxes() and SceneAxes().label == ""  # old rows stay resumable
+    assert scene_axes("scatter", grasps=("side",)).label == "grasps=side"
+    assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side"
+    assert scene_axes("paper-like", layout="packed", grasps=("top", "side")).label == "layout=packed grasps=top+side"
+
+
+def test_the_axes_reach_the_scenario_and_the_key() -> None:
+    paper_like = scene_axes("paper-like", layout="packed")
+    spec, = sweep_runs((8,), 1, 0, ("fewest",), pddl=False, axes=paper_like)
+    scatter, = sweep_runs((8,), 1, 0, ("fewest",), pddl=False)
+    assert spec.key != scatter.key and spec.seed == scatter.seed
+    assert spec.minimum and not sweep_runs((MINIMUM_MAX_OBJECTS + 1,), 1, 0, ("paper",))[0].minimum
+    scenario = load_run_scenario(spec).scenario
+    assert scenario.clutter.layout.value == "packed" and [g.value for g in scenario.grasps] == ["side"]
+    assert scenario.selection.value == "fewest" and len(scenario.objects) == 8
+    plain = load_run_scenario(scatter).scenario
+    assert plain.clutter.layout.value == "scatter" and [g.value for g in plain.grasps] == ["top", "side"]
+    row = {"objects": 8, "run": 0, "seed": spec.seed, "selection": "fewest", "scene": paper_like.label}
+    assert row_key(row) == spec.key
+
+
+def test_the_selections_table_sets_each_selection_beside_the_minimum_and_the_paper() -> None:
+    from tmp_idan_cli.bench.selections import HEADER, comparison_data
+
+    def row(selection: str, run: int, moved: int, minimum: int | None, decision: float | None) -> dict:
+        return {"objects": 8, "run": run, "selection": selection, "status": "solved", "solved": True, "d": moved + 1,
+                "objects_rearranged": moved, "objects_pushed": 0, "minimum": minimum,
+                "from_minimum": None if minimum is None else moved - minimum, "decision_median_s": decision,
+                "decision_max_s": decision}
+
+    rows = [row("paper", 0, 4, 1, None), row("paper", 1, 2, 1, None),
+            row("fewest", 0, 1, 1, 0.2), row("fewest", 1, 2, None, 0.4)]
+    header, body = comparison_data(rows)
+    assert header == HEADER
+    lines = {line[1]: dict(zip(header, line)) for line in body}
+    assert lines["paper"]["re-arranged"] == "3.00" and lines["paper"]["within one of minimum"] == "1/2"
+    assert lines["paper"]["re-arranged (paper)"] != ""  # Table II has 8 objects
+    assert lines["fewest"]["from minimum"] == "0.00" and lines["fewest"]["within one of minimum"] == "1/1"
+    assert lines["fewest"]["decision median (s)"] == "0.300" and lines["paper"]["decision median (s)"] == ""
