@@ -157,7 +157,7 @@ def test_bench_checks_its_output_folder_before_any_run(run, tmp_path: Path, case
     (["--objects", "100000"], "Error: Invalid value for '--objects': at most 200 objects per scenario (the clutter "
                               "generator's limit)"),
     (["--selection", "cheapest"], "Error: Invalid value for '--selection': 'cheapest' is not one of 'paper', "
-                                  "'blockers', 'both'."),
+                                  "'blockers', 'fewest', 'both', 'all'."),
     (["--runs", "100000"], "Error: Invalid value for '--runs': 100000 is not in the range 1<=x<=1000."),
 ])
 def test_bench_refuses_an_impossible_sweep_up_front(run, tmp_path: Path, args: list[str], message: str) -> None:  # type: ignore[no-untyped-def]
