@@ -107,3 +107,16 @@ def test_bench_stops_its_workers_and_keeps_finished_rows(signum: int, tmp_path: 
     assert "finished runs are kept" in output and "Traceback" not in output
     rows = json.loads((out / "runs.json").read_text())
     assert [(r["objects"], r["run"]) for r in rows] == [(4, 0)]
+
+
+def test_the_stopping_notice_imports_nothing(capfd: pytest.CaptureFixture[str]) -> None:
+    # A signal may land inside an import (pybullet's of numpy, at start-up); a handler that imports
+    # breaks that import's lock (CI saw "numpy._core.multiarray failed to import", exit 3).
+    import sys
+
+    from tmp_idan_cli.cli.interrupts import stopping_notice
+
+    before = set(sys.modules)
+    stopping_notice()
+    assert set(sys.modules) == before
+    assert "stopping after the current motion query" in capfd.readouterr().err

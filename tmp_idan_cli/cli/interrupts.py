@@ -10,12 +10,12 @@ at once.
 
 from __future__ import annotations
 
+import os
 import signal
 import threading
 from contextlib import contextmanager
 from typing import Any, Callable, Iterator
 
-import click
 
 # the signal that stopped this process's command, if any (exit 130 or 143 follows from it)
 _received: list[int] = []
@@ -98,5 +98,14 @@ def stop_on_signals(cancel: Cancel, notice: Callable[[], None] | None = None) ->
             signal.signal(s, handler)
 
 
+_STOPPING = b"\ntmp-idan: stopping after the current motion query (Ctrl-C again to abort)\n"
+
+
 def stopping_notice() -> None:
-    click.echo("\ntmp-idan: stopping after the current motion query (Ctrl-C again to abort)", err=True)
+    # A signal handler may run in the middle of an import (pybullet's of numpy, at start-up): one
+    # that imports anything itself breaks the import lock of the one it interrupted, so the notice
+    # is one plain write to the standard error's descriptor.
+    try:
+        os.write(2, _STOPPING)
+    except OSError:
+        pass  # a closed stderr must not turn a clean stop into an error
