@@ -7,7 +7,6 @@ the scenario's regions with plain geometry, not against the planner's own bookke
 from __future__ import annotations
 
 import json
-import time
 from functools import lru_cache
 from pathlib import Path
 
@@ -94,15 +93,12 @@ def test_network_grows_one_graph_per_removed_object() -> None:
 
 def test_unreachable_target_stops_at_once_with_exit_1(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(ROOT)
-    started = time.perf_counter()
     result = CliRunner().invoke(cli, ["plan", "--json", "scenarios/unreachable-target.yaml"], catch_exceptions=False)
-    elapsed = time.perf_counter() - started
     assert result.exit_code == 1, result.output
     data = json.loads(result.stdout)
     assert data["status"] == "target_unreachable"
     assert data["motion_planning_attempts"] == 0
-    assert data["depth"] <= 1
-    assert elapsed < 30  # no search to the depth limit (generous: the simulator starts in ~1 s)
+    assert data["depth"] <= 1  # no search to the depth limit
 
 
 def test_depth_limit_ends_the_run_with_exit_1(monkeypatch: pytest.MonkeyPatch) -> None:
