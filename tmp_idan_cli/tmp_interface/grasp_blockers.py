@@ -10,7 +10,6 @@ cached per configuration of the table.  Collision queries only: nothing is plann
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Sequence
 
@@ -118,16 +117,7 @@ class GraspBlockerCache:
 def cartesian_line(tk: MotionToolkit, arm: Arm, start_q: Config, start: Pose, end: Pose) -> list[Config] | None:
     """IK waypoints moving the gripper straight from ``start`` to ``end`` (as ``MotionToolkit.line``,
     coarser), unchecked for collisions: the blocker sets are what those checks would find."""
-    n = max(1, math.ceil(math.dist(start[0], end[0]) / LINE_STEP))
-    path: list[Config] = [tuple(start_q)]
-    for k in range(1, n + 1):
-        t = k / n
-        pos = tuple(a + (b - a) * t for a, b in zip(start[0], end[0]))
-        q = tk.ik(arm, (pos, end[1]), path[-1])  # type: ignore[arg-type]
-        if q is None or max(abs(a - b) for a, b in zip(q, path[-1])) > LINE_MAX_JOINT_JUMP:
-            return None
-        path.append(q)
-    return path
+    return tk.waypoints(arm, start_q, start, end, step=LINE_STEP, max_jump=LINE_MAX_JOINT_JUMP)
 
 
 def _rounded(position: Sequence[float], yaw: float) -> tuple[float, ...]:

@@ -68,18 +68,27 @@ class MotionToolkit:
         with self.world.saved():
             return self.world.is_valid(arm, q, ignored)
 
-    def line(self, arm: Arm, start_q: Sequence[float], start: Pose, end: Pose,
-             ignored: frozenset[int] = frozenset()) -> list[Config] | None:
-        """Joint waypoints moving the gripper straight from ``start`` to ``end``, checked densely."""
-        n = max(1, math.ceil(math.dist(start[0], end[0]) / LINE_STEP))
+    def waypoints(self, arm: Arm, start_q: Sequence[float], start: Pose, end: Pose, *, step: float = LINE_STEP,
+                  max_jump: float = LINE_MAX_JOINT_JUMP) -> list[Config] | None:
+        """IK waypoints ``step`` apart moving the gripper straight from ``start`` to ``end``, unchecked
+        for collisions; None if IK fails or jumps more than ``max_jump`` (it flipped branch)."""
+        n = max(1, math.ceil(math.dist(start[0], end[0]) / step))
         path: list[Config] = [tuple(start_q)]
         for k in range(1, n + 1):
             t = k / n
             pos = tuple(a + (b - a) * t for a, b in zip(start[0], end[0]))
             q = self.ik(arm, (pos, end[1]), path[-1])  # type: ignore[arg-type]
-            if q is None or max(abs(a - b) for a, b in zip(q, path[-1])) > LINE_MAX_JOINT_JUMP:
+            if q is None or max(abs(a - b) for a, b in zip(q, path[-1])) > max_jump:
                 return None
             path.append(q)
+        return path
+
+    def line(self, arm: Arm, start_q: Sequence[float], start: Pose, end: Pose,
+             ignored: frozenset[int] = frozenset()) -> list[Config] | None:
+        """Joint waypoints moving the gripper straight from ``start`` to ``end``, checked densely."""
+        path = self.waypoints(arm, start_q, start, end)
+        if path is None:
+            return None
         space = self.world.space(arm)
         step = resolution_of(space)
         with self.world.saved():
