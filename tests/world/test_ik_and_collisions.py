@@ -39,7 +39,7 @@ def test_home_is_collision_free(world) -> None:  # type: ignore[no-untyped-def]
 
 
 def test_gripper_inside_the_table_is_a_collision(world) -> None:  # type: ignore[no-untyped-def]
-    q = solve_ik(world, Arm.LEFT, ((0.55, 0.30, -0.16), DOWN), bm.HOME_LEFT)
+    q = solve_ik(world, Arm.LEFT, ((0.55, 0.30, -0.16), DOWN), bm.home(Arm.LEFT))
     assert q is not None
     assert not world.is_valid(Arm.LEFT, q)
     contacts = world.contacts_at(Arm.LEFT, q)
@@ -48,7 +48,7 @@ def test_gripper_inside_the_table_is_a_collision(world) -> None:  # type: ignore
 
 def test_hand_through_an_object_is_reported(world) -> None:  # type: ignore[no-untyped-def]
     x, y, _ = world.object_pose("red")[0]
-    q = solve_ik(world, Arm.LEFT, ((x, y, -0.06), DOWN), bm.HOME_LEFT)
+    q = solve_ik(world, Arm.LEFT, ((x, y, -0.06), DOWN), bm.home(Arm.LEFT))
     assert q is not None
     with world.saved():
         assert world.is_valid(Arm.LEFT, q)  # open fingers straddle the cylinder
@@ -61,7 +61,7 @@ def test_hand_through_an_object_is_reported(world) -> None:  # type: ignore[no-u
 def test_a_carried_object_collides_with_the_table(world) -> None:  # type: ignore[no-untyped-def]
     with world.saved():
         x, y, z = world.object_pose("red")[0]
-        q = solve_ik(world, Arm.LEFT, ((x, y, z + 0.035), DOWN), bm.HOME_LEFT)
+        q = solve_ik(world, Arm.LEFT, ((x, y, z + 0.035), DOWN), bm.home(Arm.LEFT))
         assert q is not None
         world.set_arm(Arm.LEFT, q)
         world.attach(Arm.LEFT, "red")
@@ -89,4 +89,4 @@ def test_arm_space_implements_the_motion_protocol(world) -> None:  # type: ignor
     space = world.space(Arm.LEFT)
     assert isinstance(space, ConfigurationSpace)
     assert dimension(space) == 7
-    assert space.is_valid(bm.HOME_LEFT)
+    assert space.is_valid(bm.home(Arm.LEFT))

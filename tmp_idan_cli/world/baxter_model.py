@@ -1,4 +1,7 @@
-"""World backend: the Baxter description (URDF copy with absolute mesh paths, SRDF pairs, joint indices)."""
+"""World backend: the Baxter description loaded (URDF copy with absolute mesh paths, SRDF pairs, joint indices).
+
+The numbers (home pose, joint names, where the description is installed) are ``robot/baxter.py``'s.
+"""
 
 from __future__ import annotations
 
@@ -12,25 +15,16 @@ from importlib.metadata import PackageNotFoundError, distribution
 from pathlib import Path
 
 from tmp_idan_cli.errors import TmpIdanError
+from tmp_idan_cli.robot import baxter
 from tmp_idan_cli.schema.domain import Arm
-
-_PACKAGE_PREFIX = "package://example-robot-data/robots/baxter_description/"
-_DESCRIPTION = "cmeel.prefix/share/example-robot-data/robots/baxter_description"
-
-ARM_JOINT_SUFFIXES = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")
-
-# The untucked home pose from the measured notes: grippers at (0.58, +-0.18, 0.11), clear of the table.
-HOME_LEFT = (-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.50)
-# Mirroring across the xz-plane negates the joints whose axes lie in that plane's normal direction.
-HOME_RIGHT = (0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.50)
 
 
 def home(arm: Arm) -> tuple[float, ...]:
-    return HOME_LEFT if arm is Arm.LEFT else HOME_RIGHT
+    return baxter.HOME[arm]
 
 
 def arm_joint_names(arm: Arm) -> tuple[str, ...]:
-    return tuple(f"{arm.value}_{s}" for s in ARM_JOINT_SUFFIXES)
+    return tuple(f"{arm.value}_{s}" for s in baxter.ARM_JOINT_SUFFIXES)
 
 
 def finger_joint_names(arm: Arm) -> tuple[str, str]:
@@ -50,10 +44,10 @@ def gripper_link_name(arm: Arm) -> str:
 def description_dir() -> Path:
     """The installed ``baxter_description`` folder of example-robot-data (its cmeel prefix)."""
     try:
-        dist = distribution("example-robot-data")
+        dist = distribution(baxter.DESCRIPTION_DISTRIBUTION)
     except PackageNotFoundError as exc:  # pragma: no cover - the dependency is declared
         raise RuntimeError("example-robot-data is not installed (pip install example-robot-data)") from exc
-    path = Path(str(dist.locate_file(_DESCRIPTION)))
+    path = Path(str(dist.locate_file(baxter.DESCRIPTION_DIR)))
     if not (path / "urdf" / "baxter.urdf").is_file():
         raise RuntimeError(f"Baxter URDF not found under {path}")
     return path
@@ -110,7 +104,7 @@ def urdf_path() -> Path:
     digest = hashlib.sha1(text.encode() + str(src).encode()).hexdigest()[:12]
     out = cache_dir() / f"baxter-{digest}.urdf"
     if not out.is_file():
-        fixed = text.replace(_PACKAGE_PREFIX, str(description_dir()) + "/")
+        fixed = text.replace(baxter.DESCRIPTION_PACKAGE_PREFIX, str(description_dir()) + "/")
         tmp = out.with_suffix(f".{os.getpid()}.tmp")
         try:
             tmp.write_text(fixed)
