@@ -5,9 +5,8 @@ from __future__ import annotations
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Task
+from tmp_idan_cli.robot.baxter import FINGER_TRAVEL, GRIPPER_OPENING
 from tmp_idan_cli.tmp_interface.grasps import (
-    FINGER_TRAVEL,
-    GRIPPER_OPENING,
     PRESHAPE_SLACK,
     GraspAccess,
     finger_preshape,

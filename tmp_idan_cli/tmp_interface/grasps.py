@@ -11,28 +11,31 @@ import math
 from dataclasses import dataclass, field
 from typing import Literal
 
+from tmp_idan_cli.robot.baxter import (
+    FINGER_TRAVEL,
+    GRIPPER_OPENING,
+    PAD_BEYOND_TIP,
+    PAD_CENTER_BACK,
+    PAD_HALF_LENGTH,
+    SHOULDER_XY,
+)
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import SHELF_RISE
 from tmp_idan_cli.world.specs import GRASP_KINDS, ObjectSpec, SceneSpec, ShelfBoard
 from tmp_idan_cli.world.transforms import Pose, Vec3, axis, quat_from_axes
 
-# Tip-to-tip opening measured on the URDF's fingers; an object must fit with some slack either side.
-GRIPPER_OPENING = {Arm.LEFT: 0.0577, Arm.RIGHT: 0.0462}
+# An object must fit the gripper's opening with some slack either side.
 FIT_SLACK = 0.002
-# Each finger travels this far from closed to open (the URDF's prismatic limits), so a hand can be
-# pre-shaped: opened only to the object's width and PRESHAPE_SLACK either side, as Baxter's
-# position-controlled grippers allow.  Fully open, the fingers stand 10-16 mm farther out than
-# needed and a packed table has no room for them (measured on packed-20's last five objects).
-FINGER_TRAVEL = 0.020833
+# Each finger travels FINGER_TRAVEL from closed to open, so a hand can be pre-shaped: opened only
+# to the object's width and PRESHAPE_SLACK either side, as Baxter's position-controlled grippers allow.
+# Fully open, the fingers stand 10-16 mm farther out than needed and a packed table has no room
+# for them (measured on packed-20's last five objects).
 PRESHAPE_SLACK = 0.005
 # The planning copy checks the hand this much wider still on each side, so a pre-shaped finger
 # never passes a neighbour closer than that: without it packed-20's picks, now squeezed between
 # neighbours, knocked six objects off the table, the target among them.
 PRESHAPE_CHECK_MARGIN = 0.004
-PAD_HALF_LENGTH = 0.021  # the paddle tips' half-extent across the approach
-PAD_CENTER_BACK = 0.015  # the pads' centre lies this far behind the gripper frame along the approach
 TOP_DEPTH = 0.02  # the gripper frame sits this far below an object's top in a top-down grasp
-PAD_BEYOND_TIP = 0.0035  # the paddle tips reach this far past the gripper frame
 PRE_GRASP_BACKOFF = 0.11  # pre-grasp: back along the approach (the brief's 10-12 cm)
 # shorter backoffs tried when the full one has no IK: a low side grasp close to the body leaves
 # the arm no room to fold back 11 cm (measured on the front row of a shelf at x = 0.64)
@@ -252,9 +255,6 @@ def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_x
                 seen.add((round(heading, 6), up))
                 out.append(_with_pre_and_lift("side", _side_pose(center, z, heading, up), heading, width))
     return out
-
-
-SHOULDER_XY = {Arm.LEFT: (0.064, 0.259), Arm.RIGHT: (0.064, -0.259)}
 
 
 def grasp_candidates(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm,

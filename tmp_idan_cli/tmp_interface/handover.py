@@ -5,17 +5,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from tmp_idan_cli.robot.baxter import HANDOVER_POSITIONS, SHOULDER_XY
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
-from tmp_idan_cli.tmp_interface.grasps import SHOULDER_XY, below_top_grasp_z, side_grasps, top_grasps
+from tmp_idan_cli.tmp_interface.grasps import below_top_grasp_z, side_grasps, top_grasps
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge
 from tmp_idan_cli.tmp_interface.pick import LIFTED_MARGIN, GraspPlan
 from tmp_idan_cli.tmp_interface.recovery import put_back, retreat_to_home, slipped
 from tmp_idan_cli.world.scene_builder import yaw_of
 from tmp_idan_cli.world.transforms import Pose, axis, compose, quat_mul, yaw_quat
 
-# Where the giver holds the object: in front of the robot, between the arms, above the table's clutter.
-HANDOVER_POSITIONS = ((0.70, 0.0, 0.20), (0.65, 0.03, 0.25), (0.75, -0.03, 0.15))
 # Quarter turns alone map a box onto itself: eighth turns give the taker other faces to grip.
 GIVER_TURNS = (0.0, math.pi / 4, -math.pi / 4, math.pi / 2, -math.pi / 2, 3 * math.pi / 4, -3 * math.pi / 4, math.pi)
 # The taker grips just below the giver's fingers, as high as they allow: a horizontal hand reaches

@@ -18,6 +18,7 @@ from typing import Iterator, Sequence
 
 from tmp_idan_cli.motion.path_check import motion_is_valid
 from tmp_idan_cli.motion.protocol import resolution_of
+from tmp_idan_cli.robot.baxter import HANDOVER_POSITIONS, PAD_CENTER_BACK
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.world import baxter_model as bm
 from tmp_idan_cli.world.ik import forward, solve_ik
@@ -34,9 +35,10 @@ KIND_TITLES = {
 }
 PRE_GRASP_BACKOFF = 0.11
 TOP_DEPTH = 0.02
-PAD_CENTER_BACK = 0.015
-SHOULDER_Y = 0.26  # the shoulders' y, for side approaches along the radial
-HANDOVER_POINT = (0.70, 0.0, 0.20)
+# the shoulders' y, for side approaches along the radial: a rounded radial centre, not the shoulder
+# itself (robot/baxter.py's SHOULDER_XY), which the queries drawn so far were not drawn around
+SHOULDER_Y = 0.26
+HANDOVER_POINT = HANDOVER_POSITIONS[0]
 HANDOVER_POINT_UNDER_SHELF = (0.36, 0.0, 0.12)  # in front of the table: the board spans it
 ATTEMPTS_PER_QUERY = 30
 MAX_FAILED_DRAWS = 300  # a kind the scene hardly offers (handover under the board) gives up
