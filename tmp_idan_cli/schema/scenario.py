@@ -13,6 +13,7 @@ from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from tmp_idan_cli.robot import baxter
 from tmp_idan_cli.task_planner.selection import STRATEGIES
 
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
@@ -25,11 +26,11 @@ Fraction = Annotated[float, Field(strict=True, ge=0, le=1)]
 Coordinate = Annotated[float, Field(strict=True, ge=-2.0, le=2.0, allow_inf_nan=False)]  # m
 XY = tuple[Coordinate, Coordinate]
 AreaSide = Annotated[float, Field(strict=True, gt=0, le=4.0, allow_inf_nan=False)]  # m
-SurfaceHeight = Annotated[float, Field(strict=True, ge=-0.93, le=1.0, allow_inf_nan=False)]  # m, z
+SurfaceHeight = Annotated[float, Field(strict=True, ge=baxter.FLOOR_Z, le=1.0, allow_inf_nan=False)]  # m, z
 ObjectSide = Annotated[float, Field(strict=True, gt=0, le=0.5, allow_inf_nan=False)]  # m
 ObjectRadius = Annotated[float, Field(strict=True, gt=0, le=0.25, allow_inf_nan=False)]  # m
 Yaw = Annotated[float, Field(strict=True, ge=-6.3, le=6.3, allow_inf_nan=False)]  # rad, about ±2π
-Mass = Annotated[float, Field(strict=True, gt=0, le=2.3, allow_inf_nan=False)]  # kg: an arm lifts 2.3 kg
+Mass = Annotated[float, Field(strict=True, gt=0, le=baxter.PAYLOAD_KG, allow_inf_nan=False)]  # kg: what an arm lifts
 Seed = Annotated[int, Field(strict=True, ge=0, le=2**32 - 1)]
 
 
@@ -72,16 +73,13 @@ DEFAULT_TABLE = Table(center=(0.625, 0.0), size=(0.35, 0.90), height=-0.10)
 # Objects stand at least this far behind the table's front edge: x 0.50..0.80 is the usable area
 # both arms are known to reach well (docs: /work/shared/notes/baxter-pybullet-ompl.md).
 USABLE_FRONT_MARGIN = 0.05
-# Storage beside the right arm, clear of the table's footprint (x 0.275..0.635, y -0.89..-0.47),
-# as in the paper's experiments: 42 slots 5.5 cm apart, all 42 reachable top-down by the right arm
-# (measured: pre-place and place IK, collision-free), for the ~30 re-arrangements a 64-object
-# table may need (the paper moved 29).  ``world/specs.py`` takes its defaults from here.
-DEFAULT_STORAGE = Region(center=(0.455, -0.68), size=(0.36, 0.42), height=-0.10)
-# The goal area for the target: beside the left arm, mirrored (x 0.45..0.65, y 0.48..0.68).
-DEFAULT_GOAL = Region(center=(0.55, 0.58), size=(0.20, 0.20), height=-0.10)
-# Baxter's grippers open 46.2 mm (right) and 57.7 mm (left): an object must be at most this wide
-# across some horizontal grasp direction (a cylinder of radius 2 cm fits both).
-MAX_GRASP_WIDTH = 0.040
+# Storage beside the right arm, the goal beside the left (where the robot description puts them).
+DEFAULT_STORAGE = Region(center=baxter.STORAGE_BESIDE_RIGHT_ARM[0], size=baxter.STORAGE_BESIDE_RIGHT_ARM[1],
+                         height=baxter.STORAGE_BESIDE_RIGHT_ARM[2])
+DEFAULT_GOAL = Region(center=baxter.GOAL_BESIDE_LEFT_ARM[0], size=baxter.GOAL_BESIDE_LEFT_ARM[1],
+                      height=baxter.GOAL_BESIDE_LEFT_ARM[2])
+# the widest object a hand takes, across some horizontal grasp direction
+MAX_GRASP_WIDTH = baxter.MAX_GRASP_WIDTH
 # Objects closer than this are reported as overlapping (contact margins, settling in simulation).
 OVERLAP_CLEARANCE = 0.002
 # Under a shelf board (``table.ceiling``) a carried object first rises this much off the table, then
@@ -90,10 +88,6 @@ OVERLAP_CLEARANCE = 0.002
 SHELF_RISE = 0.02
 SHELF_MARGIN = 0.01
 SHELF_BOARD_THICKNESS = 0.015
-# Baxter's hands in the untucked home pose reach down to z = 0.106 over x 0.47..0.65, |y| 0.09..0.26
-# (measured, link AABBs): a board there would cut through them before anything moves.
-HOME_HANDS_LOWEST_Z = 0.106
-HOME_HANDS_AREA = ((0.47, 0.65), (0.09, 0.26))  # x range, |y| range
 
 # the names the world backend renders (``world/specs.py``); anything else is written [r, g, b]
 NAMED_COLORS: dict[str, tuple[float, float, float]] = {

@@ -9,9 +9,8 @@ happen beneath it: asking for them is legal but only side grasps will be used (a
 from __future__ import annotations
 
 from tmp_idan_cli.errors import Problem, Severity
+from tmp_idan_cli.robot.baxter import HOME_HANDS_AREA, HOME_HANDS_LOWEST_Z
 from tmp_idan_cli.schema.scenario import (
-    HOME_HANDS_AREA,
-    HOME_HANDS_LOWEST_Z,
     SHELF_BOARD_THICKNESS,
     SHELF_MARGIN,
     SHELF_RISE,

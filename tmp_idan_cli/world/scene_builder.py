@@ -5,9 +5,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from tmp_idan_cli.robot.baxter import FLOOR_Z
 from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec, ShelfBoard, rgba
 
-FLOOR_Z = -0.93  # the floor in Baxter's base frame (pedestal height)
 TABLE_RGBA = (0.75, 0.6, 0.45, 1.0)
 STORAGE_RGBA = (0.3, 0.3, 0.35, 1.0)
 GOAL_RGBA = (0.2, 0.65, 0.3, 1.0)
