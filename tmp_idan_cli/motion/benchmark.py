@@ -19,10 +19,7 @@ from typing import Any, Sequence
 
 from tmp_idan_cli.motion.planners import DEFAULT_PLANNER
 from tmp_idan_cli.motion.protocol import ConfigurationSpace
-
-# Baxter's left-arm limits (s0 s1 e0 e1 w0 w1 w2), radians.
-BAXTER_LOWER = (-1.7016, -2.147, -3.0541, -0.05, -3.059, -1.5707, -3.059)
-BAXTER_UPPER = (1.7016, 1.047, 3.0541, 2.618, 3.059, 2.094, 3.059)
+from tmp_idan_cli.robot.baxter import ARM_LOWER, ARM_UPPER
 
 Box = tuple[tuple[float, float], ...]  # one (low, high) interval per constrained joint
 
@@ -74,7 +71,7 @@ def wall_with_window(
 
 def arm_world(check_cost_s: float = 60e-6, window: float = 1.0) -> BoxWorld:
     """A 7-D Baxter-arm-sized world: a wall across s0 with a ``window``-wide opening, two blocks."""
-    lo, hi = BAXTER_LOWER, BAXTER_UPPER
+    lo, hi = ARM_LOWER, ARM_UPPER
     blocks = wall_with_window(lo, hi, 0.3, (-0.5, -0.5 + window, -window / 2, window / 2))
     blocks += (
         ((0.6, 1.2), (-1.5, -0.3), (-1.0, 1.0), (0.5, 1.8)),
