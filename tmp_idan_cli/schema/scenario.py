@@ -2,12 +2,15 @@
 
 Positions are in Baxter's base frame (x forward, y left, z up, metres).  ``ScenarioFile`` is the file
 as written; ``Scenario`` is what ``load_scenario()`` returns: the same settings with the objects
-materialised (clutter generated) and the target resolved.  The default table and areas are named
-constants below, in one place, so the world engineer can tune them.
+materialised (clutter generated) and the target resolved.  A ``Scenario`` is a ``Scene``, the one
+scene model the world, perception, the knowledge base and the TMP interface are built from.  The
+default table is a named constant below; the storage and goal pads are where the robot description
+(``robot/baxter.py``) puts them.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from enum import Enum
 from typing import Annotated, Any, Literal, Union
 
@@ -55,6 +58,10 @@ class Region(_Frozen):
     def y_range(self) -> tuple[float, float]:
         return self.center[1] - self.size[1] / 2, self.center[1] + self.size[1] / 2
 
+    def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
+        hx, hy = self.size[0] / 2 - margin, self.size[1] / 2 - margin
+        return abs(x - self.center[0]) <= hx and abs(y - self.center[1]) <= hy
+
 
 class Table(Region):
     """The table top; ``ceiling`` puts a shelf board over all of it (side grasps only beneath it)."""
@@ -89,7 +96,21 @@ SHELF_RISE = 0.02
 SHELF_MARGIN = 0.01
 SHELF_BOARD_THICKNESS = 0.015
 
-# the names the world backend renders (``world/specs.py``); anything else is written [r, g, b]
+
+@dataclass(frozen=True)
+class ShelfBoard:
+    """A horizontal board over the table: its footprint, the z of its underside and its thickness."""
+
+    center: tuple[float, float]
+    size: tuple[float, float]
+    bottom: float
+    thickness: float = SHELF_BOARD_THICKNESS
+
+    def covers(self, x: float, y: float, margin: float = 0.0) -> bool:
+        return abs(x - self.center[0]) < self.size[0] / 2 + margin and abs(y - self.center[1]) < self.size[1] / 2 + margin
+
+
+# the colours an object may be named by; anything else is written [r, g, b]
 NAMED_COLORS: dict[str, tuple[float, float, float]] = {
     "red": (0.85, 0.1, 0.1), "green": (0.1, 0.7, 0.2), "blue": (0.15, 0.3, 0.85),
     "yellow": (0.95, 0.85, 0.1), "orange": (0.95, 0.55, 0.1), "purple": (0.6, 0.2, 0.7),
@@ -197,6 +218,10 @@ class _ObjectBase(_Frozen):
     def rgb(self) -> tuple[float, float, float]:
         return NAMED_COLORS[self.color] if isinstance(self.color, str) else self.color
 
+    @property
+    def rgba(self) -> tuple[float, float, float, float]:
+        return (*self.rgb, 1.0)
+
 
 class Cylinder(_ObjectBase):
     """An upright cylinder."""
@@ -209,6 +234,15 @@ class Cylinder(_ObjectBase):
     def grasp_width(self) -> float:
         """The narrowest horizontal width across some grasp direction."""
         return 2 * self.radius
+
+    @property
+    def full_height(self) -> float:
+        return self.height
+
+    @property
+    def footprint_radius(self) -> float:
+        """Radius of the smallest vertical cylinder around the object."""
+        return self.radius
 
 
 class Box(_ObjectBase):
@@ -225,6 +259,15 @@ class Box(_ObjectBase):
     @property
     def grasp_width(self) -> float:
         return min(self.size[0], self.size[1])
+
+    @property
+    def full_height(self) -> float:
+        return self.size[2]
+
+    @property
+    def footprint_radius(self) -> float:
+        """Radius of the smallest vertical cylinder around the object."""
+        return 0.5 * (self.size[0] ** 2 + self.size[1] ** 2) ** 0.5
 
 
 # the ``shape`` key picks the model, so an error speaks of the shape the author chose
@@ -295,20 +338,53 @@ def _mode_or_settings(schema: dict[str, Any]) -> None:
     schema["anyOf"] = [{"$ref": ref}, {"type": "string", "enum": [m.value for m in PerceptionMode]}]
 
 
-class _ScenarioBase(_Frozen):
-    domain: str = Field(description="the domain YAML file, relative to the scenario file")
+class _SceneSettings(_Frozen):
+    """What a scene shares with the file it comes from: the surfaces, bounds, grasp kinds and faults."""
+
     seed: Seed = Field(0, description="seed of the motion planner (0..2^32-1)")
     table: Table = Field(DEFAULT_TABLE, description="the table top the objects stand on, and an optional shelf board above it")
     storage: Region = Field(DEFAULT_STORAGE, description="where moved objects are put")
     goal: Region = Field(DEFAULT_GOAL, description="where the target is put")
     limits: Limits = Field(Limits(), description="depth and motion-planning bounds")
-    selection: Selection = Field(Selection.PAPER, description="paper: the paper's cost only; "
-                                 "blockers: objects obstructing the target's grasp first")
     grasps: tuple[GraspKind, ...] = Field(
         default=(GraspKind.TOP, GraspKind.SIDE), min_length=1,
         description="grasp kinds the hands may use: top and/or side; [side] is the paper's setting "
         "(the authors' system grasps with one horizontal side approach per arm)")
     faults: Faults = Field(Faults(), description="injected failures: {grasp_miss, slip} probabilities in [0, 1], seed")
+
+
+class Scene(_SceneSettings):
+    """The scene the world, perception and the TMP interface are built from: one model for all of them.
+
+    ``Scenario`` is one (with the domain and the run's choices besides); tests and benchmarks build
+    one directly.  Validated like the file, so an impossible value fails here, not in the physics.
+    """
+
+    target: str
+    objects: tuple[SceneObject, ...]
+
+    def object(self, object_id: str) -> Cylinder | Box:
+        for obj in self.objects:
+            if obj.id == object_id:
+                return obj
+        raise KeyError(object_id)
+
+    @property
+    def shelf_board(self) -> ShelfBoard | None:
+        if self.table.ceiling is None:
+            return None
+        return ShelfBoard(self.table.center, self.table.size, self.table.height + self.table.ceiling)
+
+    @property
+    def fault_seed(self) -> int:
+        """The fault generator's seed: ``faults.seed``, else the scenario's."""
+        return self.faults.seed if self.faults.seed is not None else self.seed
+
+
+class _ScenarioBase(_SceneSettings):
+    domain: str = Field(description="the domain YAML file, relative to the scenario file")
+    selection: Selection = Field(Selection.PAPER, description="paper: the paper's cost only; "
+                                 "blockers: objects obstructing the target's grasp first")
     description: str | None = Field(None, description="free text")
     perception: Perception = Field(Perception(), description="truth | camera, or {mode, depth_noise, seed}",
                                    json_schema_extra=_mode_or_settings)
@@ -330,15 +406,7 @@ class ScenarioFile(_ScenarioBase):
     clutter: Clutter | None = Field(None, description="generated objects (or use objects)")
 
 
-class Scenario(_ScenarioBase):
+class Scenario(_ScenarioBase, Scene):
     """A resolved scenario: objects materialised, the target known, ``domain`` resolved to a path."""
 
-    target: str
-    objects: tuple[SceneObject, ...]
     clutter: Clutter | None = None  # kept to say where the objects came from
-
-    def object(self, object_id: str) -> Cylinder | Box:
-        for obj in self.objects:
-            if obj.id == object_id:
-                return obj
-        raise KeyError(object_id)
