@@ -11,6 +11,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from golden_files import check_golden
+from scene_objects import cylinder, region
 from test_trace_goldens import GOLDENS, normalised
 
 from tmp_idan_cli.planning import PlanOptions, final_scene, plan_scenario
@@ -83,16 +84,16 @@ def test_the_boxed_target_trace_matches_its_golden() -> None:
 
 def test_no_room_in_storage_nor_on_the_table_ends_storage_full() -> None:
     from tmp_idan_cli.task_planner.result import PlanStatus
-    from tmp_idan_cli.world.specs import Limits, ObjectSpec, RegionSpec, SceneSpec
+    from tmp_idan_cli.schema.scenario import Limits, Scene, Table
 
     # A table too small for a buffer 15 cm from the target, beside a one-slot storage already
     # taken; the domain's target picks made dearer than any other, so b1 is removed first.
     c = (0.68, 0.05)
-    scene = SceneSpec(objects=(ObjectSpec("red", "cylinder", c, color="red"), ObjectSpec("b1", "cylinder", (0.68, -0.03)),
-                               ObjectSpec("s1", "cylinder", (0.50, -0.62))),
-                      target="red", table=RegionSpec(c, (0.24, 0.24), -0.10),
-                      storage=RegionSpec((0.50, -0.62), (0.05, 0.05), -0.10),
-                      limits=Limits(depth=4, motion_checks=8000), seed=1)
+    scene = Scene(objects=(cylinder("red", c, color="red"), cylinder("b1", (0.68, -0.03)),
+                           cylinder("s1", (0.50, -0.62))),
+                  target="red", table=Table(center=c, size=(0.24, 0.24), height=-0.10),
+                  storage=region((0.50, -0.62), (0.05, 0.05), -0.10),
+                  limits=Limits(depth=4, motion_checks=8000), seed=1)
     domain = load_domain(str(ROOT / "domains" / "baxter-clutter.yaml")).domain
     arcs = {k: (a.model_copy(update={"cost": 50.0}) if k.startswith("pick_target") else a)
             for k, a in domain.hyper_arcs.items()}

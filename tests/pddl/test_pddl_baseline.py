@@ -14,18 +14,20 @@ from pathlib import Path
 
 import pytest
 
+from scene_objects import cylinder
+
 from tmp_idan_cli.pddl.relations import observe_relations
 from tmp_idan_cli.pddl.replanning import run_baseline
 from tmp_idan_cli.schema.domain_loader import load_domain
+from tmp_idan_cli.schema.scenario import Limits, Scene
 from tmp_idan_cli.task_planner.loop import run_plan
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
-from tmp_idan_cli.world.specs import Limits, ObjectSpec, SceneSpec
 
 DOMAIN = Path(__file__).resolve().parents[2] / "domains" / "baxter-clutter.yaml"
 _C, _D = (0.68, 0.05), 0.046
-HALF_RING = SceneSpec(
-    objects=(ObjectSpec("red", "cylinder", _C, color="red"),)
-    + tuple(ObjectSpec(f"n{i}", "cylinder", (_C[0] + _D * math.cos(i * math.pi / 3),
+HALF_RING = Scene(
+    objects=(cylinder("red", _C, color="red"),)
+    + tuple(cylinder(f"n{i}", (_C[0] + _D * math.cos(i * math.pi / 3),
                                              _C[1] + _D * math.sin(i * math.pi / 3))) for i in (2, 3, 4)),
     target="red",
     limits=Limits(depth=10, motion_time_s=1.0, motion_checks=8000),

@@ -6,19 +6,21 @@ import math
 
 import pytest
 
+from scene_objects import box, cylinder
+
 from tmp_idan_cli.perception.camera_perception import CameraPerception
 from tmp_idan_cli.perception.quality import size_error
 from tmp_idan_cli.perception.scene_perception import Location
+from tmp_idan_cli.schema.scenario import Scene
 from tmp_idan_cli.world.simulation import Simulation
-from tmp_idan_cli.world.specs import ObjectSpec, SceneSpec
 
 # A cylinder and a turned box in the open, and a short cylinder hidden behind a tall box.
-SCENE = SceneSpec(
+SCENE = Scene(
     objects=(
-        ObjectSpec("red", "cylinder", (0.66, 0.20), radius=0.019, height=0.11, color="red"),
-        ObjectSpec("box", "box", (0.55, -0.25), size=(0.035, 0.025, 0.13), yaw=0.4, color="blue"),
-        ObjectSpec("wall", "box", (0.60, 0.0), size=(0.035, 0.08, 0.18), color="gray"),
-        ObjectSpec("short", "cylinder", (0.665, 0.0), radius=0.018, height=0.04, color="yellow"),
+        cylinder("red", (0.66, 0.20), radius=0.019, height=0.11, color="red"),
+        box("box", (0.55, -0.25), size=(0.035, 0.025, 0.13), yaw=0.4, color="blue"),
+        box("wall", (0.60, 0.0), size=(0.035, 0.08, 0.18), color="gray"),
+        cylinder("short", (0.665, 0.0), radius=0.018, height=0.04, color="yellow"),
     ),
     target="red",
 )
@@ -101,7 +103,7 @@ def test_seeded_depth_noise_is_reproducible_and_moves_the_estimates(sim: Simulat
         camera = perceive(sim, **kwargs)
         try:
             objects = camera.observe().objects
-            return {oid: (*o.position, o.spec.radius, o.spec.full_height) for oid, o in objects.items()}
+            return {oid: (*o.position, o.spec.footprint_radius, o.spec.full_height) for oid, o in objects.items()}
         finally:
             camera.close()
 

@@ -6,16 +6,18 @@ import math
 
 import pytest
 
+from scene_objects import box, cylinder
+
+from tmp_idan_cli.schema.scenario import Limits, Scene
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
-from tmp_idan_cli.world.specs import Limits, ObjectSpec, SceneSpec
 
 LIMITS = Limits(depth=10, motion_time_s=1.0, motion_checks=8000)
 
-FREE = SceneSpec(
+FREE = Scene(
     objects=(
-        ObjectSpec("red", "cylinder", (0.62, -0.12), color="red"),
-        ObjectSpec("b1", "box", (0.70, 0.10), size=(0.04, 0.04, 0.12), yaw=0.3, color="blue"),
-        ObjectSpec("g1", "cylinder", (0.60, 0.18), color="green"),
+        cylinder("red", (0.62, -0.12), color="red"),
+        box("b1", (0.70, 0.10), size=(0.04, 0.04, 0.12), yaw=0.3, color="blue"),
+        cylinder("g1", (0.60, 0.18), color="green"),
     ),
     target="red",
     limits=LIMITS,
@@ -24,9 +26,9 @@ FREE = SceneSpec(
 
 _C, _D = (0.68, 0.05), 0.046
 # The target ringed by six cylinders 6 mm away: no finger fits between them.
-RINGED = SceneSpec(
-    objects=(ObjectSpec("red", "cylinder", _C, color="red"),)
-    + tuple(ObjectSpec(f"n{i}", "cylinder", (_C[0] + _D * math.cos(i * math.pi / 3), _C[1] + _D * math.sin(i * math.pi / 3)))
+RINGED = Scene(
+    objects=(cylinder("red", _C, color="red"),)
+    + tuple(cylinder(f"n{i}", (_C[0] + _D * math.cos(i * math.pi / 3), _C[1] + _D * math.sin(i * math.pi / 3)))
             for i in range(6)),
     target="red",
     limits=LIMITS,

@@ -8,15 +8,13 @@ everything else (IK, planning, execution, the put-back) runs for real.
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from conftest import FREE, LIMITS
 
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm, Place
+from tmp_idan_cli.schema.scenario import Faults
 from tmp_idan_cli.task_planner.protocol import AckStatus, Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
-from tmp_idan_cli.world.specs import FaultSpec
 
 
 def test_refused_preconditions_move_nothing(free_scene) -> None:  # type: ignore[no-untyped-def]
@@ -61,7 +59,8 @@ def test_the_takers_miss_fails_the_handover_and_the_giver_puts_the_object_back(f
 
 
 def test_execution_retries_run_a_failed_skill_again_and_count_every_attempt() -> None:
-    scene = replace(FREE, faults=FaultSpec(grasp_miss=1.0, seed=7), limits=replace(LIMITS, execution_retries=2))
+    scene = FREE.model_copy(update={"faults": Faults(grasp_miss=1.0, seed=7),
+                                   "limits": LIMITS.model_copy(update={"execution_retries": 2})})
     with TmpInterface(scene) as tmpi:
         ack = tmpi.execute(Task("pick", "red", Arm.RIGHT))
         assert ack.status is AckStatus.EXECUTION_FAILED

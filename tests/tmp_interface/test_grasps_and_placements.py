@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+from scene_objects import box, cylinder, region
+
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import SHELF_RISE
 from tmp_idan_cli.tmp_interface.grasps import (
@@ -22,10 +24,10 @@ from tmp_idan_cli.tmp_interface.placements import (
     gripper_targets,
     storage_slots,
 )
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, ShelfBoard
+from tmp_idan_cli.schema.scenario import ShelfBoard
 from tmp_idan_cli.world.transforms import axis, compose, invert
 
-CYL = ObjectSpec("c", "cylinder", (0.6, 0.0), radius=0.02, height=0.12)
+CYL = cylinder("c", (0.6, 0.0), radius=0.02, height=0.12)
 CENTER = (0.6, 0.0, -0.04)
 
 
@@ -52,19 +54,19 @@ def test_side_grasps_are_horizontal_with_fingers_across() -> None:
 
 
 def test_a_box_too_wide_for_the_right_gripper_is_only_taken_across_its_narrow_side() -> None:
-    box = ObjectSpec("b", "box", (0.6, 0.0), size=(0.03, 0.05, 0.10), yaw=0.0)
-    left = top_grasps(box, CENTER, 0.0, Arm.LEFT)
-    right = top_grasps(box, CENTER, 0.0, Arm.RIGHT)
+    flat = box("b", (0.6, 0.0), size=(0.03, 0.05, 0.10), yaw=0.0)
+    left = top_grasps(flat, CENTER, 0.0, Arm.LEFT)
+    right = top_grasps(flat, CENTER, 0.0, Arm.RIGHT)
     assert len(left) == 4 and len(right) == 2
     assert all(abs(math.sin(g.heading)) < 1e-9 for g in right)  # fingers close along the 3 cm side
 
 
 def test_storage_slots_are_deterministic_and_skip_occupied_ones() -> None:
-    region = RegionSpec((0.55, -0.58), (0.24, 0.20), -0.10)
-    slots = storage_slots(region)
-    assert slots == storage_slots(region) and len(slots) >= 4
-    assert all(region.contains(x, y) for x, y in slots)
-    free = free_slots(region, [(slots[0][0], slots[0][1], 0.02)], 0.02)
+    pad = region((0.55, -0.58), (0.24, 0.20), -0.10)
+    slots = storage_slots(pad)
+    assert slots == storage_slots(pad) and len(slots) >= 4
+    assert all(pad.contains(x, y) for x, y in slots)
+    free = free_slots(pad, [(slots[0][0], slots[0][1], 0.02)], 0.02)
     # the neighbours, one pitch away, stay free for a 2 cm cylinder, but come after the others
     assert sorted(free) == sorted(slots[1:])
     crowded = [s for s in slots[1:] if math.dist(s, slots[0]) < 1.5 * SLOT_PITCH]
@@ -129,7 +131,7 @@ def test_beneath_a_board_grasps_are_side_ones_carried_out_before_the_lift() -> N
 
 
 def test_objects_off_the_board_lift_straight_up() -> None:
-    away = ObjectSpec("far", "cylinder", (0.3, 0.7), radius=0.02, height=0.12)
+    away = cylinder("far", (0.3, 0.7), radius=0.02, height=0.12)
     grasps = grasp_candidates(away, (0.3, 0.7, -0.04), 0.0, Arm.LEFT, GraspAccess(board=BOARD))
     assert grasps and all(g.lift_via == () for g in grasps)
 
@@ -140,7 +142,7 @@ def test_a_shorter_backoff_keeps_the_grasp_and_moves_only_the_pre_grasp() -> Non
     assert short.pose == g.pose and short.lift_pose == g.lift_pose
     assert abs(math.dist(short.pre_pose[0], g.pose[0]) - 0.05) < 1e-9
 def test_the_default_storage_holds_at_least_forty_objects() -> None:
-    from tmp_idan_cli.world.specs import DEFAULT_STORAGE, DEFAULT_TABLE
+    from tmp_idan_cli.schema.scenario import DEFAULT_STORAGE, DEFAULT_TABLE
 
     slots = storage_slots(DEFAULT_STORAGE)
     assert len(slots) >= 40
@@ -151,7 +153,7 @@ def test_the_default_storage_holds_at_least_forty_objects() -> None:
 
 def test_table_buffers_keep_out_of_the_targets_way() -> None:
     from tmp_idan_cli.tmp_interface.placements import buffer_spots
-    from tmp_idan_cli.world.specs import DEFAULT_TABLE
+    from tmp_idan_cli.schema.scenario import DEFAULT_TABLE
 
     target = (0.70, 0.0)
     spots = buffer_spots(DEFAULT_TABLE, [(0.70, 0.0, 0.02), (0.70, 0.3, 0.02)], 0.02, target, side=-1.0)
@@ -165,9 +167,9 @@ def test_a_motion_query_that_failed_before_gets_a_doubled_budget() -> None:
     from types import SimpleNamespace
 
     from tmp_idan_cli.tmp_interface.motions import MAX_BUDGET_DOUBLINGS, MotionToolkit
-    from tmp_idan_cli.world.specs import Limits, SceneSpec
+    from tmp_idan_cli.schema.scenario import Limits, Scene
 
-    sim = SimpleNamespace(scene=SceneSpec(objects=(), target="t"))
+    sim = SimpleNamespace(scene=Scene(objects=(), target="t"))
     tk = MotionToolkit(None, sim, None, planner="RRTConnect", limits=Limits(motion_time_s=0.5, motion_checks=1000),  # type: ignore[arg-type]
                        seed=0)
     assert tk.budget(Arm.LEFT, "pre-grasp a") == (0.5, 1000)

@@ -1,4 +1,4 @@
-"""The knowledge base as the engine's SceneView, and the scenario adapter."""
+"""The knowledge base as the engine's SceneView."""
 
 from __future__ import annotations
 
@@ -6,7 +6,6 @@ import math
 
 from tmp_idan_cli.schema.domain import Arm, CostTerm
 from tmp_idan_cli.task_planner.protocol import Task
-from tmp_idan_cli.world.specs import scene_spec
 
 
 def test_movable_objects_are_the_table_objects_in_scenario_order(free_scene) -> None:  # type: ignore[no-untyped-def]
@@ -35,18 +34,3 @@ def test_reachable_asks_ik_and_caches(free_scene) -> None:  # type: ignore[no-un
                                           physicsClientId=sim.client)
     kb.refresh()
     assert not kb.reachable("g1", Arm.RIGHT)
-
-
-def test_scene_spec_adapts_a_scenario_mapping() -> None:
-    spec = scene_spec({
-        "seed": 7, "target": "red",
-        "table": {"center": [0.625, 0.0], "size": [0.35, 0.9], "height": -0.1},
-        "limits": {"depth": 5, "motion_time_s": 0.5},
-        "objects": [
-            {"id": "red", "shape": "cylinder", "radius": 0.02, "height": 0.12, "position": [0.7, 0.05], "color": "red"},
-            {"id": "b1", "shape": "box", "size": [0.04, 0.04, 0.12], "position": [0.62, 0.05], "yaw": 0.3},
-        ],
-    })
-    assert spec.seed == 7 and spec.limits.depth == 5 and spec.limits.motion_checks is None
-    assert spec.object("b1").shape == "box" and spec.object("b1").full_height == 0.12
-    assert spec.object("red").radius == 0.02

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+from scene_objects import box
+
 from tmp_idan_cli.perception.scene_perception import Location
-from tmp_idan_cli.schema.domain import Arm
-from tmp_idan_cli.task_planner.protocol import Task
 from tmp_idan_cli.robot.baxter import FINGER_TRAVEL, GRIPPER_OPENING
+from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import Limits, Scene
+from tmp_idan_cli.task_planner.protocol import Task
 from tmp_idan_cli.tmp_interface.grasps import (
     PRESHAPE_SLACK,
     GraspAccess,
@@ -14,7 +17,6 @@ from tmp_idan_cli.tmp_interface.grasps import (
 )
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
 from tmp_idan_cli.tmp_interface.pick import preshaped
-from tmp_idan_cli.world.specs import Limits, ObjectSpec, SceneSpec
 
 
 def test_a_preshaped_hand_opens_to_the_width_and_the_slack_either_side() -> None:
@@ -29,9 +31,9 @@ def test_a_preshaped_hand_opens_to_the_width_and_the_slack_either_side() -> None
 # A 3 cm box with a neighbour 26 mm from each face: the left hand fully open puts its 13.5 mm
 # fingers 14 mm out from the faces, into the neighbours; opened to the box's width it fits.
 _C, _D = (0.66, 0.08), 0.03 + 0.026
-BOXED = SceneSpec(
-    objects=(ObjectSpec("c", "box", _C, size=(0.03, 0.03, 0.12), color="red"),)
-    + tuple(ObjectSpec(f"n{i}", "box", (_C[0] + dx * _D, _C[1] + dy * _D), size=(0.03, 0.03, 0.12))
+BOXED = Scene(
+    objects=(box("c", _C, size=(0.03, 0.03, 0.12), color="red"),)
+    + tuple(box(f"n{i}", (_C[0] + dx * _D, _C[1] + dy * _D), size=(0.03, 0.03, 0.12))
             for i, (dx, dy) in enumerate(((1, 0), (-1, 0), (0, 1), (0, -1)))),
     target="c", grasps=("top",), limits=Limits(depth=4, motion_time_s=1.0, motion_checks=8000), seed=1)
 

@@ -3,16 +3,16 @@
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 from conftest import FREE
+from scene_objects import cylinder, region
 
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm, Place
+from tmp_idan_cli.schema.scenario import Faults
 from tmp_idan_cli.task_planner.protocol import AckStatus, Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
 from tmp_idan_cli.tmp_interface.push import MIN_TRAVEL
-from tmp_idan_cli.world.specs import FaultSpec, ObjectSpec, RegionSpec
 
 
 def _xy(tmpi: TmpInterface, oid: str) -> tuple[float, float]:
@@ -43,8 +43,8 @@ def test_a_held_object_goes_to_a_table_buffer_away_from_the_target(free_scene) -
 
 def test_a_full_storage_answers_no_room_and_keeps_the_object_for_a_buffer() -> None:
     # A storage of one slot, already taken: the object stays in the hand for the table buffer.
-    tiny = RegionSpec((0.50, -0.62), (0.05, 0.05), -0.10)
-    scene = replace(FREE, storage=tiny, objects=FREE.objects + (ObjectSpec("s1", "cylinder", (0.50, -0.62)),))
+    tiny = region((0.50, -0.62), (0.05, 0.05), -0.10)
+    scene = FREE.model_copy(update={"storage": tiny, "objects": FREE.objects + (cylinder("s1", (0.50, -0.62)),)})
     with TmpInterface(scene) as tmpi:
         assert tmpi.knowledge.location("s1") is Location.STORAGE
         assert tmpi.execute(Task("pick", "red", Arm.RIGHT)).ok
@@ -57,7 +57,7 @@ def test_a_full_storage_answers_no_room_and_keeps_the_object_for_a_buffer() -> N
 
 
 def test_an_injected_grasp_miss_leaves_the_object_and_an_empty_hand() -> None:
-    with TmpInterface(replace(FREE, faults=FaultSpec(grasp_miss=1.0, seed=7))) as tmpi:
+    with TmpInterface(FREE.model_copy(update={"faults": Faults(grasp_miss=1.0, seed=7)})) as tmpi:
         before = _xy(tmpi, "red")
         ack = tmpi.execute(Task("pick", "red", Arm.RIGHT))
         assert ack.status is AckStatus.EXECUTION_FAILED and ack.faults == ("grasp_miss",)
@@ -67,7 +67,7 @@ def test_an_injected_grasp_miss_leaves_the_object_and_an_empty_hand() -> None:
 
 
 def test_an_injected_slip_drops_the_carried_object() -> None:
-    with TmpInterface(replace(FREE, faults=FaultSpec(slip=1.0, seed=7))) as tmpi:
+    with TmpInterface(FREE.model_copy(update={"faults": Faults(slip=1.0, seed=7)})) as tmpi:
         assert tmpi.execute(Task("pick", "red", Arm.RIGHT)).ok  # a slip strikes while carrying only
         ack = tmpi.execute(Task("place", "red", Arm.RIGHT, Place.STORAGE))
         assert ack.status is AckStatus.EXECUTION_FAILED and ack.faults == ("slip",)
@@ -78,17 +78,17 @@ def test_an_injected_slip_drops_the_carried_object() -> None:
 def test_faults_are_drawn_from_their_own_seed() -> None:
     from tmp_idan_cli.tmp_interface.faults import FaultInjector
 
-    injectors = [FaultInjector(FaultSpec(grasp_miss=0.3, seed=s)) for s in (7, 7, 8)]
+    injectors = [FaultInjector(Faults(grasp_miss=0.3), s) for s in (7, 7, 8)]
     draws = [[f.strikes("grasp_miss") for _ in range(50)] for f in injectors]
     assert draws[0] == draws[1] and draws[0] != draws[2]
     assert 5 <= sum(draws[0]) <= 25
-    assert not any(FaultInjector(FaultSpec(seed=7)).strikes("slip") for _ in range(50))
+    assert not any(FaultInjector(Faults(), 7).strikes("slip") for _ in range(50))
 
 
 def test_adding_slips_leaves_the_grasp_miss_draws_as_they_were() -> None:
     from tmp_idan_cli.tmp_interface.faults import FaultInjector
 
-    alone, mixed = FaultInjector(FaultSpec(grasp_miss=0.3, seed=7)), FaultInjector(FaultSpec(grasp_miss=0.3, slip=0.5, seed=7))
+    alone, mixed = FaultInjector(Faults(grasp_miss=0.3), 7), FaultInjector(Faults(grasp_miss=0.3, slip=0.5), 7)
     misses_alone = [alone.strikes("grasp_miss") for _ in range(30)]
     misses_mixed = []
     for _ in range(30):

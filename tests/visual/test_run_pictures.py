@@ -15,7 +15,6 @@ from tmp_idan_cli.visual.recorder import FRAME_EVERY_STEPS, VideoRecorder
 from tmp_idan_cli.visual.snapshots import HEIGHT, WIDTH, snapshot_names
 from tmp_idan_cli.world import baxter_model as bm
 from tmp_idan_cli.world.simulation import Simulation
-from tmp_idan_cli.world.specs import scene_spec
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -48,7 +47,7 @@ def test_one_snapshot_per_graph_and_one_at_the_end(blocked_run) -> None:
 
 @pytest.fixture(scope="module")
 def sim():
-    simulation = Simulation(scene_spec(load_scenario(str(ROOT / "scenarios" / "target-free.yaml")).scenario))
+    simulation = Simulation(load_scenario(str(ROOT / "scenarios" / "target-free.yaml")).scenario)
     yield simulation
     simulation.close()
 

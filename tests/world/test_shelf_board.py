@@ -4,17 +4,19 @@ from __future__ import annotations
 
 import pytest
 
+from scene_objects import cylinder
+
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import Scene, Table
 from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
 from tmp_idan_cli.world import baxter_model as bm
 from tmp_idan_cli.world.ik import solve_ik
 from tmp_idan_cli.world.planning_world import PlanningWorld
 from tmp_idan_cli.world.simulation import Simulation
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec
 
-SHELF_TABLE = RegionSpec(center=(0.785, 0.0), size=(0.25, 0.90), height=-0.10)
-OBJ = ObjectSpec("a", "cylinder", (0.78, 0.05), radius=0.018, height=0.10)
-SCENE = SceneSpec(objects=(OBJ,), target="a", table=SHELF_TABLE, grasps=("side",), ceiling=0.18)
+SHELF_TABLE = Table(center=(0.785, 0.0), size=(0.25, 0.90), height=-0.10, ceiling=0.18)
+OBJ = cylinder("a", (0.78, 0.05), radius=0.018, height=0.10)
+SCENE = Scene(objects=(OBJ,), target="a", table=SHELF_TABLE, grasps=("side",))
 
 
 @pytest.fixture(scope="module")

@@ -21,9 +21,8 @@ def bench_camera(scenario_file: str, repeats: int, depth_noise: float, seed: int
     from tmp_idan_cli.perception.camera_perception import CameraPerception
     from tmp_idan_cli.schema.scenario_loader import load_scenario
     from tmp_idan_cli.world.simulation import Simulation
-    from tmp_idan_cli.world.specs import scene_spec
 
-    scene = scene_spec(load_scenario(scenario_file).scenario)
+    scene = load_scenario(scenario_file).scenario
     sim = Simulation(scene)
     try:
         camera = CameraPerception(sim, scene, depth_noise=depth_noise, seed=seed)

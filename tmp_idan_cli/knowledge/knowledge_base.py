@@ -11,7 +11,7 @@ from tmp_idan_cli.schema.domain import Arm, CostTerm
 if TYPE_CHECKING:
     from tmp_idan_cli.perception.protocol import Perception
     from tmp_idan_cli.world.planning_world import PlanningWorld
-    from tmp_idan_cli.world.specs import ObjectSpec
+    from tmp_idan_cli.schema.scenario import SceneObject
 
 ReachTest = Callable[[ObjectObservation, Arm], bool]
 
@@ -24,18 +24,16 @@ SAFETY_MARGIN = 0.0005
 HAND_REACH = 0.03  # m: a gripper frame this close to an object's outline (or top) is around it
 
 
-def padded(spec: ObjectSpec, margin: float = SAFETY_MARGIN) -> ObjectSpec:
+def padded(spec: SceneObject, margin: float = SAFETY_MARGIN) -> SceneObject:
     """The collision body of an estimated object: ``margin`` added on every side.
 
     Not on the height: the body stands on the measured table top, and one grown downwards would
     sink into the table, which the lift's collision check reports once the object is carried.
     """
-    from dataclasses import replace
-
-    if spec.shape == "box" and spec.size:
+    if spec.shape == "box":
         sx, sy, sz = spec.size
-        return replace(spec, size=(sx + 2 * margin, sy + 2 * margin, sz))
-    return replace(spec, radius=spec.radius + margin)
+        return spec.model_copy(update={"size": (sx + 2 * margin, sy + 2 * margin, sz)})
+    return spec.model_copy(update={"radius": spec.radius + margin})
 
 
 class KnowledgeBase:

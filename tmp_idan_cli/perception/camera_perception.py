@@ -25,7 +25,7 @@ from tmp_idan_cli.perception.measure import Measurement, measure_frame
 from tmp_idan_cli.perception.quality import QualityLog
 from tmp_idan_cli.perception.scene_perception import Location, ObjectObservation, Observation, ScenePerception
 from tmp_idan_cli.schema.domain import Arm
-from tmp_idan_cli.world.specs import ObjectSpec, SceneSpec
+from tmp_idan_cli.schema.scenario import Box, Cylinder, Scene, SceneObject
 
 if TYPE_CHECKING:
     from tmp_idan_cli.perception.head_camera import Frame
@@ -44,7 +44,7 @@ HIDDEN_BY = 0.01  # m: something this much nearer along the ray hides the point
 class CameraPerception:
     mode = "camera"
 
-    def __init__(self, sim: Simulation, scene: SceneSpec, *, depth_noise: float = 0.0, seed: int = 0,
+    def __init__(self, sim: Simulation, scene: Scene, *, depth_noise: float = 0.0, seed: int = 0,
                  on_first_seen: FirstSeen | None = None):
         self.sim, self.scene = sim, scene
         self.truth = ScenePerception(sim, scene)  # held objects, placements out of view, the error metrics
@@ -138,11 +138,12 @@ class CameraPerception:
         if m.shape == "box":
             lo, hi = sorted(best.size)
             extents = (hi, lo) if m.size[0] >= m.size[1] else (lo, hi)  # the current view's orientation
-            spec = ObjectSpec(m.object_id, "box", m.center, size=(extents[0], extents[1], best.height), yaw=m.yaw,
-                              color=truth_spec.color, mass=truth_spec.mass)
+            spec: SceneObject = Box(id=m.object_id, shape="box", position=m.center,
+                                    size=(extents[0], extents[1], best.height), yaw=m.yaw,
+                                    color=truth_spec.color, mass=truth_spec.mass)
         else:
-            spec = ObjectSpec(m.object_id, "cylinder", m.center, radius=best.radius, height=best.height,
-                              color=truth_spec.color, mass=truth_spec.mass)
+            spec = Cylinder(id=m.object_id, shape="cylinder", position=m.center, radius=best.radius,
+                            height=best.height, color=truth_spec.color, mass=truth_spec.mass)
         position = (m.center[0], m.center[1], table_z + (m.height if lying else best.height) / 2)
         orientation = (0.0, 0.0, math.sin(m.yaw / 2), math.cos(m.yaw / 2))
         location = Location.FALLEN if lying else self.truth.classify(spec, position, orientation, None)

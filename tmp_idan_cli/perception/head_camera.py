@@ -23,9 +23,9 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from tmp_idan_cli.schema.scenario import Scene
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
 from tmp_idan_cli.world.scene_builder import TABLE_RGBA, build_scene
-from tmp_idan_cli.world.specs import SceneSpec
 
 if TYPE_CHECKING:
     import numpy as np
@@ -44,7 +44,7 @@ TABLE_SLAB = 0.02  # m: the table's top, all of the table the camera client hold
 PARKED = (0.0, 0.0, -30.0)  # where an object that must not be rendered waits, far below the floor
 
 
-def _keep_what_the_camera_measures(p: Any, client: int, bodies: Any, scene: SceneSpec) -> None:
+def _keep_what_the_camera_measures(p: Any, client: int, bodies: Any, scene: Scene) -> None:
     """The ground, the pads and the table's stand are never measured and cost most of the render
     time: the table becomes its top, a 2 cm slab; any other fixture (an occluder) stays."""
     for body in (bodies.ground, bodies.storage, bodies.goal, bodies.table):
@@ -85,7 +85,7 @@ class Frame:
 class HeadCamera:
     """Renders the simulated scene from the head camera; ``rays`` back-project pixels to the base frame."""
 
-    def __init__(self, sim: Simulation, scene: SceneSpec, *, depth_noise: float = 0.0, seed: int = 0):
+    def __init__(self, sim: Simulation, scene: Scene, *, depth_noise: float = 0.0, seed: int = 0):
         import numpy as np
 
         self.np = np

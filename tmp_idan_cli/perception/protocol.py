@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any, Callable, Protocol
 if TYPE_CHECKING:
     from tmp_idan_cli.perception.scene_perception import Observation
     from tmp_idan_cli.world.simulation import Simulation
-    from tmp_idan_cli.world.specs import SceneSpec
+    from tmp_idan_cli.schema.scenario import Scene
 
 # Called with (object id, the observation it was first measured in) when an object enters the knowledge base.
 FirstSeen = Callable[[str, Any], None]
@@ -31,7 +31,7 @@ class PerceptionSettings:
 
 class Perception(Protocol):
     mode: str
-    scene: SceneSpec
+    scene: Scene
 
     def observe(self) -> Observation:
         """What is known now: the objects seen so far (all of them, for ``truth``) and the arms."""
@@ -42,13 +42,13 @@ class Perception(Protocol):
     def close(self) -> None: ...
 
 
-def _truth(sim: Simulation, scene: SceneSpec, settings: PerceptionSettings, first_seen: FirstSeen | None) -> Perception:
+def _truth(sim: Simulation, scene: Scene, settings: PerceptionSettings, first_seen: FirstSeen | None) -> Perception:
     from tmp_idan_cli.perception.scene_perception import ScenePerception
 
     return ScenePerception(sim, scene)
 
 
-def _camera(sim: Simulation, scene: SceneSpec, settings: PerceptionSettings, first_seen: FirstSeen | None) -> Perception:
+def _camera(sim: Simulation, scene: Scene, settings: PerceptionSettings, first_seen: FirstSeen | None) -> Perception:
     from tmp_idan_cli.perception.camera_perception import CameraPerception
 
     return CameraPerception(sim, scene, depth_noise=settings.depth_noise, seed=settings.seed, on_first_seen=first_seen)
@@ -58,7 +58,7 @@ PERCEPTIONS: dict[str, Callable[..., Perception]] = {"truth": _truth, "camera": 
 DEFAULT_PERCEPTION = "truth"
 
 
-def make_perception(sim: Simulation, scene: SceneSpec, settings: PerceptionSettings,
+def make_perception(sim: Simulation, scene: Scene, settings: PerceptionSettings,
                     first_seen: FirstSeen | None = None) -> Perception:
     try:
         build = PERCEPTIONS[settings.mode]

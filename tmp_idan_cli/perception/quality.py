@@ -13,15 +13,18 @@ import statistics
 from dataclasses import dataclass, field
 from typing import Any
 
-from tmp_idan_cli.world.specs import ObjectSpec
+from tmp_idan_cli.schema.scenario import Box, Cylinder, SceneObject
 
 
-def size_error(estimate: ObjectSpec, truth: ObjectSpec) -> float:
+def size_error(estimate: SceneObject, truth: SceneObject) -> float:
     """The largest error (m) among the object's dimensions."""
-    if truth.shape == "box" and truth.size and estimate.size:
+    if isinstance(truth, Box) and isinstance(estimate, Box):
         footprint = zip(sorted(estimate.size[:2]), sorted(truth.size[:2]))
         return max(*(abs(a - b) for a, b in footprint), abs(estimate.size[2] - truth.size[2]))
-    return max(abs(2 * estimate.radius - 2 * truth.radius), abs(estimate.height - truth.height))
+    if isinstance(truth, Cylinder) and isinstance(estimate, Cylinder):
+        return max(abs(2 * estimate.radius - 2 * truth.radius), abs(estimate.height - truth.height))
+    # the camera classifies by the simulator's body, so the shapes always agree
+    raise ValueError(f"{truth.id}: estimated as a {estimate.shape}, but it is a {truth.shape}")
 
 
 def _summary(values: list[float]) -> dict[str, float | None]:
@@ -39,7 +42,7 @@ class QualityLog:
     target_seen_at_start: bool | None = None
     total: int = 0
 
-    def measured(self, estimate: ObjectSpec, center: tuple[float, ...], truth: ObjectSpec,
+    def measured(self, estimate: SceneObject, center: tuple[float, ...], truth: SceneObject,
                  true_center: tuple[float, ...]) -> None:
         self.position_mm.append(1000 * math.dist(center, true_center))
         self.size_mm.append(1000 * size_error(estimate, truth))

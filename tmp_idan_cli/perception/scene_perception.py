@@ -8,8 +8,8 @@ from enum import Enum
 from typing import TYPE_CHECKING
 
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import Region, Scene, SceneObject
 from tmp_idan_cli.world.scene_builder import yaw_of
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec
 
 if TYPE_CHECKING:
     from tmp_idan_cli.world.simulation import Simulation
@@ -32,7 +32,7 @@ class Location(str, Enum):
 
 @dataclass(frozen=True)
 class ObjectObservation:
-    spec: ObjectSpec  # id, shape and dimensions (perception recognises the object by its id)
+    spec: SceneObject  # id, shape and dimensions (perception recognises the object by its id)
     position: Vec3
     orientation: Quat
     yaw: float
@@ -68,7 +68,7 @@ def _tilt(q: Quat) -> float:
     return math.acos(max(-1.0, min(1.0, 1 - 2 * (x * x + y * y))))
 
 
-def _rests_on(region: RegionSpec, spec: ObjectSpec, pos: Vec3) -> bool:
+def _rests_on(region: Region, spec: SceneObject, pos: Vec3) -> bool:
     base = pos[2] - spec.full_height / 2
     return region.contains(pos[0], pos[1]) and abs(base - region.height) < SUPPORT_TOLERANCE
 
@@ -82,12 +82,12 @@ class ScenePerception:
 
     mode = "truth"
 
-    def __init__(self, sim: Simulation, scene: SceneSpec):
+    def __init__(self, sim: Simulation, scene: Scene):
         self.sim = sim
         self.scene = scene
         self.specs = {o.id: o for o in scene.objects}
 
-    def classify(self, spec: ObjectSpec, pos: Vec3, orn: Quat, held_by: Arm | None) -> Location:
+    def classify(self, spec: SceneObject, pos: Vec3, orn: Quat, held_by: Arm | None) -> Location:
         if held_by is not None:
             return Location.HELD
         scene = self.scene

@@ -10,17 +10,18 @@ from __future__ import annotations
 
 import random
 
-from tmp_idan_cli.world.specs import FaultSpec
+from tmp_idan_cli.schema.scenario import Faults
 
 FAULT_KINDS = ("grasp_miss", "slip")
 
 
 class FaultInjector:
-    def __init__(self, spec: FaultSpec):
+    def __init__(self, spec: Faults, seed: int):
+        """``seed``: the scene's ``fault_seed`` (``faults.seed``, else the scenario's)."""
         self.spec = spec
         # One generator per kind (string seeds hash deterministically): adding slips to a run
         # leaves its grasp misses' draws as they were.
-        self._rngs = {kind: random.Random(f"{spec.seed}:{kind}") for kind in FAULT_KINDS}
+        self._rngs = {kind: random.Random(f"{seed}:{kind}") for kind in FAULT_KINDS}
 
     def strikes(self, kind: str) -> bool:
         """Whether a fault of ``kind`` strikes now (nothing is drawn when its probability is zero)."""

@@ -20,8 +20,7 @@ from tmp_idan_cli.robot.baxter import (
     SHOULDER_XY,
 )
 from tmp_idan_cli.schema.domain import Arm
-from tmp_idan_cli.schema.scenario import SHELF_RISE
-from tmp_idan_cli.world.specs import GRASP_KINDS, ObjectSpec, SceneSpec, ShelfBoard
+from tmp_idan_cli.schema.scenario import SHELF_RISE, GraspKind, Scene, SceneObject, ShelfBoard
 from tmp_idan_cli.world.transforms import Pose, Vec3, axis, quat_from_axes
 
 # An object must fit the gripper's opening with some slack either side.
@@ -64,11 +63,11 @@ SHELF_OUT_LIFT = 0.05
 class GraspAccess:
     """The grasp kinds a scene allows, and the shelf board (if any) the hand must stay beneath."""
 
-    kinds: frozenset[str] = field(default_factory=lambda: frozenset(GRASP_KINDS))
+    kinds: frozenset[str] = field(default_factory=lambda: frozenset(GraspKind))
     board: ShelfBoard | None = None
 
     @classmethod
-    def of(cls, scene: SceneSpec) -> GraspAccess:
+    def of(cls, scene: Scene) -> GraspAccess:
         return cls(frozenset(scene.grasps), scene.shelf_board)
 
     @property
@@ -152,7 +151,7 @@ def _exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, 
     return out
 
 
-def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard) -> Grasp:
+def under_board(grasp: Grasp, spec: SceneObject, center: Vec3, board: ShelfBoard) -> Grasp:
     """The side grasp beneath ``board``: its pre-grasp in front of the board, and the carry out.
 
     The carried object rises, retreats along the approach until clear of the board, then lifts a little.
@@ -172,7 +171,7 @@ def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard)
                  grasp.width)
 
 
-def widths(spec: ObjectSpec, yaw: float) -> list[tuple[float, float]]:
+def widths(spec: SceneObject, yaw: float) -> list[tuple[float, float]]:
     """(finger heading, width across the fingers) pairs the object offers at its current yaw."""
     if spec.shape == "box" and spec.size:
         return [(yaw, spec.size[0]), (yaw + math.pi / 2, spec.size[1])]
@@ -187,7 +186,7 @@ def _wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def top_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm) -> list[Grasp]:
+def top_grasps(spec: SceneObject, center: Vec3, yaw: float, arm: Arm) -> list[Grasp]:
     height = spec.full_height
     top_z = center[2] + height / 2
     depth = top_depth(spec)
@@ -200,11 +199,11 @@ def top_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm) -> list[Gra
     return out
 
 
-def top_depth(spec: ObjectSpec) -> float:
+def top_depth(spec: SceneObject) -> float:
     return min(TOP_DEPTH, 0.4 * spec.full_height)
 
 
-def below_top_grasp_z(spec: ObjectSpec, center: Vec3, gap: float = 0.006) -> float:
+def below_top_grasp_z(spec: SceneObject, center: Vec3, gap: float = 0.006) -> float:
     """The highest side-grasp height whose pads stay ``gap`` below another hand's top grasp."""
     top = center[2] + spec.full_height / 2
     return top - top_depth(spec) - PAD_BEYOND_TIP - gap - PAD_HALF_LENGTH
@@ -218,7 +217,7 @@ def _rolls(arm: Arm, offset: float) -> tuple[bool, ...]:
     return (False,) if toward_body else (True,)
 
 
-def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_xy: tuple[float, float],
+def side_grasps(spec: SceneObject, center: Vec3, yaw: float, arm: Arm, shoulder_xy: tuple[float, float],
                 height_fraction: float = 0.55, headings: tuple[float, ...] = SIDE_HEADINGS,
                 grasp_z: float | None = None) -> list[Grasp]:
     """Horizontal approaches around the shoulder's direction, fingers across the object.
@@ -257,7 +256,7 @@ def side_grasps(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm, shoulder_x
     return out
 
 
-def grasp_candidates(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm,
+def grasp_candidates(spec: SceneObject, center: Vec3, yaw: float, arm: Arm,
                      access: GraspAccess = GraspAccess()) -> list[Grasp]:
     """Top-down grasps first (they lift straight out of clutter), then side grasps, as ``access`` allows."""
     out = top_grasps(spec, center, yaw, arm) if access.top else []

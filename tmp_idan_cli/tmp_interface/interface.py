@@ -13,6 +13,7 @@ from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.perception.protocol import FirstSeen, PerceptionSettings, make_perception
 from tmp_idan_cli.perception.scene_perception import ObjectObservation, ScenePerception
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import Scene
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
 from tmp_idan_cli.knowledge.blocking import BlockingRelation, complete, exhaustive_minimum, explore, fewest_removal
 from tmp_idan_cli.tmp_interface.grasp_blockers import GraspBlockerCache
@@ -23,7 +24,6 @@ from tmp_idan_cli.tmp_interface.skills import SKILLS
 from tmp_idan_cli.world.ik import solve_ik
 from tmp_idan_cli.world.planning_world import PlanningWorld
 from tmp_idan_cli.world.simulation import Simulation
-from tmp_idan_cli.world.specs import SceneSpec, scene_spec
 
 
 BLOCKER_GRASPS_PER_ARM = 8  # grasps scored per arm when looking for what obstructs the target
@@ -32,20 +32,20 @@ BLOCKER_GRASPS_PER_ARM = 8  # grasps scored per arm when looking for what obstru
 class TmpInterface:
     """Owns the simulation, the planning copy, perception, the knowledge base and the planner choice.
 
-    Build it from a Scenario model (or a ``SceneSpec``); ``knowledge`` is the engine's ``SceneView``
+    Build it from a ``Scene`` (a loaded ``Scenario`` is one); ``knowledge`` is the engine's ``SceneView``
     and ``execute`` its ``TaskExecutor``.  Close it (or use ``with``) to free both physics clients.
     """
 
-    def __init__(self, scenario: Any, *, planner: str = DEFAULT_PLANNER, gui: bool = False,
+    def __init__(self, scenario: Scene, *, planner: str = DEFAULT_PLANNER, gui: bool = False,
                  cancel: Callable[[], bool] | None = None, perception: PerceptionSettings = PerceptionSettings(),
                  on_first_seen: FirstSeen | None = None):
-        self.scene: SceneSpec = scenario if isinstance(scenario, SceneSpec) else scene_spec(scenario)
+        self.scene: Scene = scenario
         self.sim = Simulation(self.scene, gui=gui)
         self.perception: Any = None
         try:
             # The planning copy holds only what perception reports: with the camera, nothing yet.
             measured = perception.mode != "truth"
-            self.world = PlanningWorld(replace(self.scene, objects=()) if measured else self.scene)
+            self.world = PlanningWorld(self.scene.model_copy(update={"objects": ()}) if measured else self.scene)
         except BaseException:
             self.sim.close()  # a failed set-up must not leave a physics client behind
             raise

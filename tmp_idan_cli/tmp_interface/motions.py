@@ -12,12 +12,12 @@ from tmp_idan_cli.motion.path_check import densify, first_invalid
 from tmp_idan_cli.motion.planner import plan_motion
 from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import Limits
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, MotionAttempt, Task
 from tmp_idan_cli.tmp_interface.faults import FaultInjector
 from tmp_idan_cli.world.ik import solve_ik
 from tmp_idan_cli.world.planning_world import PlanningWorld
 from tmp_idan_cli.world.simulation import Simulation
-from tmp_idan_cli.world.specs import Limits
 from tmp_idan_cli.world.transforms import Pose
 
 Config = tuple[float, ...]
@@ -50,7 +50,7 @@ class MotionToolkit:
         self.world, self.sim, self.kb = world, sim, kb
         self.planner, self.limits, self.seed, self.cancel = planner, limits, seed, cancel
         self.query_count = 0
-        self.faults = FaultInjector(sim.scene.faults)
+        self.faults = FaultInjector(sim.scene.faults, sim.scene.fault_seed)
         self.failed: dict[tuple[Arm, str], int] = {}  # how often each query failed so far
         # Where each object stood when last picked (x, y, surface z): a failed place puts it back.
         self.picked_from: dict[str, tuple[float, float, float]] = {}

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from typing import Iterable
 
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec
+from tmp_idan_cli.schema.scenario import Region, SceneObject
 from tmp_idan_cli.world.transforms import Pose, Quat, Vec3, compose, invert, quat_mul, yaw_quat
 
 SLOT_PITCH = 0.055  # centre-to-centre spacing of storage slots: 42 in the default storage
@@ -18,7 +18,7 @@ EDGE_MARGIN = 0.03
 PLACE_TURNS = (0.0, math.pi / 4, -math.pi / 4, math.pi / 2, -math.pi / 2, 3 * math.pi / 4, -3 * math.pi / 4, math.pi)
 
 
-def storage_slots(region: RegionSpec) -> list[tuple[float, float]]:
+def storage_slots(region: Region) -> list[tuple[float, float]]:
     """A deterministic grid over the region, the row farthest from the robot first (then by |y|).
 
     Back to front because an object held from the side (after a handover) is set down with the
@@ -33,7 +33,7 @@ def storage_slots(region: RegionSpec) -> list[tuple[float, float]]:
     return sorted(slots, key=lambda s: (-round(s[0], 4), round(abs(s[1]), 4)))
 
 
-def free_slots(region: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float) -> list[tuple[float, float]]:
+def free_slots(region: Region, occupied: Iterable[tuple[float, float, float]], radius: float) -> list[tuple[float, float]]:
     """Slots no object (given as x, y, footprint radius) overlaps once ``radius`` is placed there.
 
     Least crowded first (fewest stored objects within one and a half pitches), then in grid
@@ -46,14 +46,14 @@ def free_slots(region: RegionSpec, occupied: Iterable[tuple[float, float, float]
     return sorted(free, key=lambda s: crowding[s])
 
 
-def goal_positions(region: RegionSpec) -> list[tuple[float, float]]:
+def goal_positions(region: Region) -> list[tuple[float, float]]:
     """The goal's centre first, then a ring of nearby spots inside it."""
     cx, cy = region.center
     d = min(region.size) / 4
     return [(cx, cy), (cx - d, cy), (cx + d, cy), (cx, cy - d), (cx, cy + d)]
 
 
-def object_place_pose(spec: ObjectSpec, xy: tuple[float, float], surface_z: float, current_orn: Quat) -> Pose:
+def object_place_pose(spec: SceneObject, xy: tuple[float, float], surface_z: float, current_orn: Quat) -> Pose:
     """Upright at ``xy`` on the surface, keeping only the object's present heading.
 
     An object that tilted in the hand (a slip, a handover) is set down straight: placing it at its
@@ -68,7 +68,7 @@ def _heading(q: Quat) -> float:
 
 
 def spots_around(center: tuple[float, float], occupied: Iterable[tuple[float, float, float]], radius: float,
-                 inside: RegionSpec) -> list[tuple[float, float]]:
+                 inside: Region) -> list[tuple[float, float]]:
     """``center`` first, then rings around it, each spot inside the region and clear of the others."""
     occ = list(occupied)
     spots = [center]
@@ -100,7 +100,7 @@ def lifted(pose: Pose, dz: float) -> Pose:
     return (p[0], p[1], p[2] + dz), pose[1]
 
 
-def table_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float,
+def table_spots(table: Region, occupied: Iterable[tuple[float, float, float]], radius: float,
                 side: float) -> list[tuple[float, float]]:
     """Free spots on a grid over the table, the edge on the ``side`` (+1 left, -1 right) first."""
     grid = storage_slots(table)
@@ -114,7 +114,7 @@ CORRIDOR_HALF_WIDTH = 0.08  # the strip from the target toward the robot its gra
 BUFFER_FRONT_MARGIN = 0.05  # as the clutter: no object within 5 cm of the table's front edge
 
 
-def buffer_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float,
+def buffer_spots(table: Region, occupied: Iterable[tuple[float, float, float]], radius: float,
                  target_xy: tuple[float, float], side: float) -> list[tuple[float, float]]:
     """Free table spots out of the target's way: far from it, out of the strip between it and the
     robot, the ``side``'s edge (+1 left, -1 right) first, then nearest the robot (easy to reach)."""

@@ -15,10 +15,10 @@ from typing import Iterable
 
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import SceneObject
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge
 from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
-from tmp_idan_cli.world.specs import ObjectSpec
 from tmp_idan_cli.world.transforms import Pose, quat_from_axes
 
 PUSH_DISTANCE = 0.06  # how far the object should travel: out of a finger's way (a 6 cm box's length)
@@ -89,7 +89,7 @@ class Footprint:
                    min(self.distance(center, p) for p in other.corners(other_center)))
 
 
-def footprint_of(spec: ObjectSpec, yaw: float) -> Footprint:
+def footprint_of(spec: SceneObject, yaw: float) -> Footprint:
     if spec.shape == "box" and spec.size:
         return Footprint(spec.footprint_radius, (spec.size[0] / 2, spec.size[1] / 2), yaw)
     return Footprint(spec.radius)

@@ -11,7 +11,7 @@ import math
 import random
 from dataclasses import dataclass
 
-from tmp_idan_cli.world.specs import DEFAULT_TABLE, ObjectSpec, SceneSpec
+from tmp_idan_cli.schema.scenario import DEFAULT_TABLE, Box, Cylinder, Scene, SceneObject
 
 SCENE_KINDS = ("packed", "shelf", "scatter")
 SHELF_CLEARANCE = 0.25  # board underside above the table top
@@ -24,14 +24,14 @@ COLORS = ("red", "green", "blue", "yellow", "orange", "purple")
 
 @dataclass(frozen=True)
 class BenchScene:
-    """A scene spec and, for ``shelf``, the board's (centre, half extents)."""
+    """A scene and, for ``shelf``, the board's (centre, half extents)."""
 
     name: str
-    spec: SceneSpec
+    spec: Scene
     board: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None
 
 
-def packed_objects(rng: random.Random) -> tuple[ObjectSpec, ...]:
+def packed_objects(rng: random.Random) -> tuple[SceneObject, ...]:
     """Cylinders in a hexagonal lattice with a random gap of 4-10 mm, over the table's middle.
 
     A share of the sites is left empty, as on a table a run has begun to clear: with every site
@@ -40,7 +40,7 @@ def packed_objects(rng: random.Random) -> tuple[ObjectSpec, ...]:
     gap = rng.uniform(0.004, 0.010)
     pitch = 2 * RADIUS + gap
     row = pitch * math.sqrt(3) / 2
-    out: list[ObjectSpec] = []
+    out: list[SceneObject] = []
     for i in range(int(0.22 / row) + 1):
         x = 0.54 + i * row
         shift = pitch / 2 if i % 2 else 0.0
@@ -48,23 +48,24 @@ def packed_objects(rng: random.Random) -> tuple[ObjectSpec, ...]:
             y = -0.20 + shift + j * pitch
             if rng.random() < PACKED_EMPTY_SHARE:
                 continue
-            out.append(ObjectSpec(f"p{len(out)}", "cylinder", (round(x, 5), round(y, 5)), radius=RADIUS,
-                                  height=HEIGHT, color=COLORS[len(out) % len(COLORS)]))
+            out.append(Cylinder(id=f"p{len(out)}", shape="cylinder", position=(round(x, 5), round(y, 5)),
+                                radius=RADIUS, height=HEIGHT, color=COLORS[len(out) % len(COLORS)]))
     return tuple(out)
 
 
-def scattered_objects(rng: random.Random, count: int) -> tuple[ObjectSpec, ...]:
+def scattered_objects(rng: random.Random, count: int) -> tuple[SceneObject, ...]:
     """Upright cylinders and boxes at random on the usable table area, centres 6 cm or more apart."""
-    out: list[ObjectSpec] = []
+    out: list[SceneObject] = []
     while len(out) < count:
         x, y = rng.uniform(0.52, 0.78), rng.uniform(-0.40, 0.40)
         if any(math.dist((x, y), o.position) < 0.06 for o in out):
             continue
         k = len(out)
         if rng.random() < 0.3:
-            out.append(ObjectSpec(f"s{k}", "box", (x, y), size=(0.04, 0.04, HEIGHT), yaw=rng.uniform(0, math.pi)))
+            out.append(Box(id=f"s{k}", shape="box", position=(x, y), size=(0.04, 0.04, HEIGHT),
+                           yaw=rng.uniform(0, math.pi)))
         else:
-            out.append(ObjectSpec(f"s{k}", "cylinder", (x, y), radius=RADIUS, height=HEIGHT))
+            out.append(Cylinder(id=f"s{k}", shape="cylinder", position=(x, y), radius=RADIUS, height=HEIGHT))
     return tuple(out)
 
 
@@ -79,7 +80,7 @@ def bench_scene(name: str, seed: int) -> BenchScene:
         objects = scattered_objects(rng, 20)
     else:
         raise ValueError(f"unknown bench scene {name!r}; known: {', '.join(SCENE_KINDS)}")
-    spec = SceneSpec(objects=objects, target=objects[0].id, seed=seed)
+    spec = Scene(objects=objects, target=objects[0].id, seed=seed)
     board = None
     if name == "shelf":
         t = DEFAULT_TABLE

@@ -20,10 +20,10 @@ from tmp_idan_cli.motion.path_check import motion_is_valid
 from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.robot.baxter import HANDOVER_POSITIONS, PAD_CENTER_BACK
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import DEFAULT_GOAL, DEFAULT_STORAGE, SceneObject
 from tmp_idan_cli.world import baxter_model as bm
 from tmp_idan_cli.world.ik import forward, solve_ik
 from tmp_idan_cli.world.planning_world import PlanningWorld
-from tmp_idan_cli.world.specs import DEFAULT_GOAL, DEFAULT_STORAGE, ObjectSpec
 from tmp_idan_cli.world.transforms import Pose, quat_from_axes
 
 QUERY_KINDS = ("reach", "grasp", "carry", "handover")
@@ -123,7 +123,7 @@ class QueryDrawer:
                 world.set_arm(arm, self.rest[arm])
 
     @staticmethod
-    def _candidates(specs: list[ObjectSpec]) -> list[ObjectSpec]:
+    def _candidates(specs: list[SceneObject]) -> list[SceneObject]:
         """Objects to draw from: the less surrounded half (a packed lattice's inner objects leave
         no room for the fingers, so grasping them is never asked)."""
         crowd = {o.id: sum(math.dist(o.position, b.position) < 0.07 for b in specs) for o in specs}
@@ -140,7 +140,7 @@ class QueryDrawer:
                 break
         return q
 
-    def grasp_pose(self, spec: ObjectSpec, arm: Arm, heading: float) -> Pose:
+    def grasp_pose(self, spec: SceneObject, arm: Arm, heading: float) -> Pose:
         x, y = spec.position
         if self.shelf:  # from the side, under the board: the approach turns around the radial
             sy = SHOULDER_Y if arm is Arm.LEFT else -SHOULDER_Y
@@ -196,7 +196,7 @@ class QueryDrawer:
             return None
         return BlockedQuery(self.scene, "reach", arm, start, pre, seed, ignored=touched)
 
-    def _from_grasp(self, kind: str, spec: ObjectSpec, arm: Arm, heading: float, grasp_pose: Pose, pre: Config,
+    def _from_grasp(self, kind: str, spec: SceneObject, arm: Arm, heading: float, grasp_pose: Pose, pre: Config,
                     rng: random.Random, seed: int) -> BlockedQuery | None:
         """``grasp``: down to the grasp from a pre-grasp turned 60-90 degrees (30 under the shelf);
         ``carry`` and ``handover``: from the grasp, the object in hand, to a pad or the handover point."""

@@ -7,11 +7,11 @@ from dataclasses import dataclass
 from typing import Iterable, Iterator, Sequence
 
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import Box, Scene, SceneObject
 from tmp_idan_cli.world import baxter_model as bm
 from tmp_idan_cli.world.client_queries import ClientQueries
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
 from tmp_idan_cli.world.scene_builder import SceneBodies, build_scene, create_object
-from tmp_idan_cli.world.specs import ObjectSpec, SceneSpec
 
 from tmp_idan_cli.world.transforms import Pose
 
@@ -19,8 +19,8 @@ PENETRATION_TOLERANCE = 1e-3  # contacts shallower than this are resting contact
 HELD_MASS = 0.1  # two mass-0 bodies never report contacts: a carried object needs some mass
 
 
-def _dimensions(spec: ObjectSpec) -> tuple[object, ...]:
-    return (spec.shape, spec.radius, spec.height, spec.size)
+def _dimensions(spec: SceneObject) -> tuple[object, ...]:
+    return (spec.shape, spec.size) if isinstance(spec, Box) else (spec.shape, spec.radius, spec.height)
 
 
 @dataclass
@@ -37,7 +37,7 @@ class PlanningWorld(ClientQueries):
     base; what-if probes run inside ``saved()`` so they never leak into the next query.
     """
 
-    def __init__(self, scene: SceneSpec):
+    def __init__(self, scene: Scene):
         self.p = p = import_pybullet()
         with quiet():
             self.client = p.connect(p.DIRECT)
@@ -45,7 +45,7 @@ class PlanningWorld(ClientQueries):
                                     flags=p.URDF_USE_SELF_COLLISION | p.URDF_IGNORE_VISUAL_SHAPES,
                                     physicsClientId=self.client)
         self.ix = bm.read_indices(p, self.client, self.robot)
-        self.specs: dict[str, ObjectSpec] = {o.id: o for o in scene.objects}
+        self.specs: dict[str, SceneObject] = {o.id: o for o in scene.objects}
         self.bodies: SceneBodies = build_scene(p, self.client, scene, dynamic_objects=False, visuals=False)
         self._object_of_body = {b: oid for oid, b in self.bodies.objects.items()}
         self._held: dict[Arm, _Held] = {}
@@ -100,7 +100,7 @@ class PlanningWorld(ClientQueries):
         self.p.resetBasePositionAndOrientation(self.bodies.objects[object_id], pose[0], pose[1],
                                                physicsClientId=self.client)
 
-    def sync_objects(self, poses: dict[str, Pose], specs: Iterable[ObjectSpec] = ()) -> None:
+    def sync_objects(self, poses: dict[str, Pose], specs: Iterable[SceneObject] = ()) -> None:
         """Put every known object at its perceived pose; objects not listed are parked far away."""
         held = {h.object_id for h in self._held.values()}
         for spec in specs:

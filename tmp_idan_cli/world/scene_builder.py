@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass, field
 
 from tmp_idan_cli.robot.baxter import FLOOR_Z
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec, ShelfBoard, rgba
+from tmp_idan_cli.schema.scenario import Region, Scene, SceneObject, ShelfBoard
 
 TABLE_RGBA = (0.75, 0.6, 0.45, 1.0)
 STORAGE_RGBA = (0.3, 0.3, 0.35, 1.0)
@@ -31,7 +31,7 @@ class SceneBodies:
         return stands if self.shelf is None else (*stands, self.shelf)
 
 
-def _stand(p, client: int, region: RegionSpec, color: tuple[float, ...], visuals: bool) -> int:  # type: ignore[no-untyped-def]
+def _stand(p, client: int, region: Region, color: tuple[float, ...], visuals: bool) -> int:  # type: ignore[no-untyped-def]
     """A box from the floor up to the region's top height: tables and pads are solid stands."""
     hz = (region.height - FLOOR_Z) / 2
     half = [region.size[0] / 2, region.size[1] / 2, hz]
@@ -49,24 +49,24 @@ def _shelf(p, client: int, board: ShelfBoard, visuals: bool) -> int:  # type: ig
                              physicsClientId=client)
 
 
-def object_pose(spec: ObjectSpec, table_height: float) -> tuple[list[float], tuple[float, ...]]:
+def object_pose(spec: SceneObject, table_height: float) -> tuple[list[float], tuple[float, ...]]:
     """The spec's pose standing on the table: its centre half its height above the top."""
     z = table_height + spec.full_height / 2
     return [spec.position[0], spec.position[1], z], (0.0, 0.0, math.sin(spec.yaw / 2), math.cos(spec.yaw / 2))
 
 
-def create_object(p, client: int, spec: ObjectSpec, position, orientation, *, mass: float | None = None,  # type: ignore[no-untyped-def]
+def create_object(p, client: int, spec: SceneObject, position, orientation, *, mass: float | None = None,  # type: ignore[no-untyped-def]
                   visuals: bool = True) -> int:
     """One cylinder or box; ``mass=None`` uses the spec's mass, 0 makes it static (planning copies)."""
     if spec.shape == "box" and spec.size:
         half = [s / 2 for s in spec.size]
         col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
-        vis = (p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba(spec.color), physicsClientId=client)
+        vis = (p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=spec.rgba, physicsClientId=client)
                if visuals else -1)
     else:
         col = p.createCollisionShape(p.GEOM_CYLINDER, radius=spec.radius, height=spec.height, physicsClientId=client)
         vis = (p.createVisualShape(p.GEOM_CYLINDER, radius=spec.radius, length=spec.height,
-                                   rgbaColor=rgba(spec.color), physicsClientId=client) if visuals else -1)
+                                   rgbaColor=spec.rgba, physicsClientId=client) if visuals else -1)
     m = spec.mass if mass is None else mass
     body = p.createMultiBody(m, col, vis, position, orientation, physicsClientId=client)
     if m > 0:
@@ -76,7 +76,7 @@ def create_object(p, client: int, spec: ObjectSpec, position, orientation, *, ma
     return body
 
 
-def build_scene(p, client: int, scene: SceneSpec, *, dynamic_objects: bool, visuals: bool) -> SceneBodies:  # type: ignore[no-untyped-def]
+def build_scene(p, client: int, scene: Scene, *, dynamic_objects: bool, visuals: bool) -> SceneBodies:  # type: ignore[no-untyped-def]
     """Ground plane, stands and every object of ``scene`` at its initial pose."""
     plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client)
     ground = p.createMultiBody(0, plane, -1, [0, 0, FLOOR_Z], physicsClientId=client)

@@ -9,11 +9,11 @@ from typing import Callable, Sequence
 
 from tmp_idan_cli.errors import TmpIdanError
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.scenario import Scene
 from tmp_idan_cli.world import baxter_model as bm
 from tmp_idan_cli.world.client_queries import ClientQueries
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
 from tmp_idan_cli.world.scene_builder import SceneBodies, build_scene
-from tmp_idan_cli.world.specs import SceneSpec
 
 TIME_STEP = 1.0 / 240.0
 JOINT_SPEED = 1.0  # rad/s along a path: slow enough that position control tracks it closely
@@ -39,7 +39,7 @@ class Simulation(ClientQueries):
     No self-collision here: enabling it makes the position-controlled arm drift off target.
     """
 
-    def __init__(self, scene: SceneSpec, *, gui: bool = False):
+    def __init__(self, scene: Scene, *, gui: bool = False):
         if gui and not display_available():
             # pybullet's GUI client calls exit() from C when it finds no X server
             raise NoDisplayError("--gui needs a display, and DISPLAY is not set: run without --gui "
