@@ -13,9 +13,20 @@ from typing import Mapping
 DESCRIPTION_DISTRIBUTION = "example-robot-data"
 DESCRIPTION_DIR = "cmeel.prefix/share/example-robot-data/robots/baxter_description"
 DESCRIPTION_PACKAGE_PREFIX = "package://example-robot-data/robots/baxter_description/"
+URDF_FILE = "urdf/baxter.urdf"  # inside the description folder
+SRDF_FILE = "srdf/baxter_manipulation.srdf"  # its disabled collision pairs
 
 # --- arms ---------------------------------------------------------------------------------------
 ARM_JOINT_SUFFIXES = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")
+ARM_JOINTS: Mapping[str, tuple[str, ...]] = {arm: tuple(f"{arm}_{s}" for s in ARM_JOINT_SUFFIXES)
+                                             for arm in ("left", "right")}
+GRIPPER_LINK: Mapping[str, str] = {"left": "left_gripper", "right": "right_gripper"}  # +z: the approach
+# pybullet ignores the URDF's ``mimic``: both fingers are commanded
+FINGER_JOINTS: Mapping[str, tuple[str, str]] = {
+    "left": ("l_gripper_l_finger_joint", "l_gripper_r_finger_joint"),
+    "right": ("r_gripper_l_finger_joint", "r_gripper_r_finger_joint"),
+}
+FINGER_LINK_PREFIX: Mapping[str, str] = {"left": "l_gripper_", "right": "r_gripper_"}  # the hand's links
 # The left arm's joint limits (s0 s1 e0 e1 w0 w1 w2), radians, from the URDF; the right's are equal.
 ARM_LOWER = (-1.7016, -2.147, -3.0541, -0.05, -3.059, -1.5707, -3.059)
 ARM_UPPER = (1.7016, 1.047, 3.0541, 2.618, 3.059, 2.094, 3.059)

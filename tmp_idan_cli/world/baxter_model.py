@@ -1,6 +1,6 @@
 """World backend: the Baxter description loaded (URDF copy with absolute mesh paths, SRDF pairs, joint indices).
 
-The numbers (home pose, joint names, where the description is installed) are ``robot/baxter.py``'s.
+The facts (home pose, joint and link names, where the description is installed) are ``robot/baxter.py``'s.
 """
 
 from __future__ import annotations
@@ -24,20 +24,19 @@ def home(arm: Arm) -> tuple[float, ...]:
 
 
 def arm_joint_names(arm: Arm) -> tuple[str, ...]:
-    return tuple(f"{arm.value}_{s}" for s in baxter.ARM_JOINT_SUFFIXES)
+    return baxter.ARM_JOINTS[arm]
 
 
 def finger_joint_names(arm: Arm) -> tuple[str, str]:
-    p = "l" if arm is Arm.LEFT else "r"
-    return (f"{p}_gripper_l_finger_joint", f"{p}_gripper_r_finger_joint")
+    return baxter.FINGER_JOINTS[arm]
 
 
 def finger_link_prefix(arm: Arm) -> str:
-    return "l_gripper_" if arm is Arm.LEFT else "r_gripper_"
+    return baxter.FINGER_LINK_PREFIX[arm]
 
 
 def gripper_link_name(arm: Arm) -> str:
-    return f"{arm.value}_gripper"
+    return baxter.GRIPPER_LINK[arm]
 
 
 @lru_cache(maxsize=1)
@@ -48,7 +47,7 @@ def description_dir() -> Path:
     except PackageNotFoundError as exc:  # pragma: no cover - the dependency is declared
         raise RuntimeError("example-robot-data is not installed (pip install example-robot-data)") from exc
     path = Path(str(dist.locate_file(baxter.DESCRIPTION_DIR)))
-    if not (path / "urdf" / "baxter.urdf").is_file():
+    if not (path / baxter.URDF_FILE).is_file():
         raise RuntimeError(f"Baxter URDF not found under {path}")
     return path
 
@@ -99,7 +98,7 @@ def urdf_path() -> Path:
     changed installation regenerates it, and it is written atomically so parallel runs never read
     half a file.
     """
-    src = description_dir() / "urdf" / "baxter.urdf"
+    src = description_dir() / baxter.URDF_FILE
     text = src.read_text()
     digest = hashlib.sha1(text.encode() + str(src).encode()).hexdigest()[:12]
     out = cache_dir() / f"baxter-{digest}.urdf"
@@ -119,7 +118,7 @@ def urdf_path() -> Path:
 @lru_cache(maxsize=1)
 def srdf_disabled_pairs() -> tuple[tuple[str, str], ...]:
     """Link pairs the SRDF declares never in collision (adjacent, default, never, user)."""
-    text = (description_dir() / "srdf" / "baxter_manipulation.srdf").read_text()
+    text = (description_dir() / baxter.SRDF_FILE).read_text()
     return tuple(re.findall(r'<disable_collisions\s+link1="([^"]+)"\s+link2="([^"]+)"', text))
 
 
