@@ -15,6 +15,9 @@
 #    the failure terminal `object_pushed` ends the graph like a stored object does;
 #  * an object that finds no room in storage goes to free table away from the target (a buffer,
 #    `object_buffered`), still in the right hand: a place finding storage full keeps it held;
+#    an object the left arm cannot hand over (beneath a shelf board no path leads to the handover
+#    pose) goes to the table buffer by the left arm itself (`buffer_left`, dearer than handing
+#    over and storing, 4 against 2 + 1, so storage stays the first choice);
 #  * a graph that starts with an object still in a hand (a skill failed part-way and could not
 #    put it back) resumes from there: the `resume_*` entry hyper-arcs bind what the hand holds.
 # Costs: resuming costs nothing and picking the target is the next cheapest hyper-arc (constant 0
@@ -142,6 +145,14 @@ hyper_arcs:
     cost: 3
     actions:
       - {skill: place, arm: right, to: table}
+  buffer_left:                             # no handover (beneath a shelf board, say): the left
+    children: [object_held_left]           # arm sets its object on free table itself
+    parent: object_buffered
+    object: held
+    when: [held_left]                      # not once the object has passed to the right hand
+    cost: 4
+    actions:
+      - {skill: place, arm: left, to: table}
 
   # --- an object no hand can pick: push it aside with the closed gripper --------------------
   push_other_left:

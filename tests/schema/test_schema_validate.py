@@ -22,7 +22,7 @@ from tmp_idan_cli.schema.validate import (
 def test_domain_summary(at_root: Path) -> None:
     report = validate_path("domains/baxter-clutter.yaml")
     assert (report.kind, report.name, report.path) == (FileKind.DOMAIN, "baxter-clutter", "domains/baxter-clutter.yaml")
-    assert report.summary["nodes"] == 8 and report.summary["hyper_arcs"] == 15
+    assert report.summary["nodes"] == 8 and report.summary["hyper_arcs"] == 16
     assert report.summary["terminals"] == {"target_retrieved": "success", "object_stored": "failure",
                                           "object_buffered": "failure", "object_pushed": "failure"}
     assert report.warnings == ()

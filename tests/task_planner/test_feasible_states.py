@@ -84,7 +84,7 @@ def test_a_bound_object_allows_only_its_held_arcs(graph: AndOrGraph) -> None:
     g = AugmentedGraph(graph, 0)
     g.achieve(graph.arc_index["pick_other_left"], "b2")
     candidates = next_feasible_states(g, TableScene("red", TERMS)).candidates()
-    assert candidates == (Candidate("hand_over", "b2", 2.0),)
+    assert candidates == (Candidate("hand_over", "b2", 2.0),)  # buffer_left: no hand holds b2 in this scene
     g.achieve(graph.arc_index["hand_over"], None)
     assert _pairs(next_feasible_states(g, TableScene("red", TERMS))) == [("store", "b2"), ("buffer", "b2")]
 
@@ -108,6 +108,19 @@ def test_a_full_hand_is_resumed_before_anything_else(graph: AndOrGraph) -> None:
     assert pairs[0] == ("resume_object_left", "b2")
     assert ("resume_object_right", "b2") not in pairs and ("pick_other_left", "b2") not in pairs
     assert next_optimal_state(feasible, set()) == Candidate("resume_object_left", "b2", 0.0)
+
+
+def test_the_left_arm_buffers_its_object_itself_only_while_it_holds_it(graph: AndOrGraph) -> None:
+    # Beneath a shelf board no path may lead to the handover pose: the left arm's own table buffer
+    # is the alternative, dearer than handing over (2) and storing (1).
+    g = AugmentedGraph(graph, 0)
+    g.achieve(graph.arc_index["pick_other_left"], "b2")
+    scene = _HandsScene({Arm.LEFT: "b2"})
+    assert next_feasible_states(g, scene).candidates() == (Candidate("hand_over", "b2", 2.0),
+                                                           Candidate("buffer_left", "b2", 4.0))
+    g.achieve(graph.arc_index["hand_over"], None)
+    scene.held = {Arm.RIGHT: "b2"}  # passed to the right hand: the left has nothing to set down
+    assert _pairs(next_feasible_states(g, scene)) == [("store", "b2"), ("buffer", "b2")]
 
 
 def test_a_held_target_resumes_toward_the_goal(graph: AndOrGraph) -> None:

@@ -159,6 +159,12 @@ def test_table_buffers_keep_out_of_the_targets_way() -> None:
     assert not any(s[0] < 0.72 and abs(s[1]) < 0.08 for s in spots)  # not between the target and the robot
     assert all(math.dist(s, (0.70, 0.3)) > 0.04 for s in spots)
     assert spots[0][1] < 0  # the right arm's edge first
+    # nearest the robot first on open table; beneath a shelf board, whose hands all come in from
+    # the front, the back first, so that the buffered object stands in no later approach's way
+    column = [s for s in spots if s[1] == spots[0][1]]
+    assert len(column) > 1 and column == sorted(column)
+    shelf = buffer_spots(DEFAULT_TABLE, [(0.70, 0.0, 0.02), (0.70, 0.3, 0.02)], 0.02, target, side=-1.0, back_first=True)
+    assert sorted(shelf) == sorted(spots) and shelf[0] == max(column)
 
 
 def test_a_motion_query_that_failed_before_gets_a_doubled_budget() -> None:

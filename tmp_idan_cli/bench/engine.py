@@ -83,6 +83,9 @@ def clutter_domain() -> Domain:
                            {"skill": "place", "arm": "right", "to": "storage"}),
             "buffer": _held("object_held_right", "object_buffered", 3,
                             {"skill": "place", "arm": "right", "to": "table"}),
+            # No handover for the left arm's object (beneath a shelf board): it buffers it itself.
+            "buffer_left": {**_held("object_held_left", "object_buffered", 4,
+                                    {"skill": "place", "arm": "left", "to": "table"}), "when": ["held_left"]},
             "push_other_left": _push("left"),
             "push_other_right": _push("right"),
         },

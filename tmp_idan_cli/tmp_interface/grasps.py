@@ -139,7 +139,7 @@ def _with_pre_and_lift(kind: Literal["top", "side"], pose: Pose, heading: float,
     return Grasp(kind, pose, pre, lift, heading, width=width)
 
 
-def _exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, margin: float) -> float:
+def exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, margin: float) -> float:
     """How far (x, y) must move along the unit (dx, dy) to leave the board's footprint grown by ``margin``."""
     out = math.inf
     for p, d, c, half in ((x, dx, board.center[0], board.size[0] / 2), (y, dy, board.center[1], board.size[1] / 2)):
@@ -158,13 +158,13 @@ def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard)
     a = grasp.approach
     norm = math.hypot(a[0], a[1])
     bx, by = -a[0] / norm, -a[1] / norm  # back along the approach: the way the hand came in is free
-    retreat = _exit_distance(center[0], center[1], bx, by, board, spec.footprint_radius + SHELF_EXIT_MARGIN)
+    retreat = exit_distance(center[0], center[1], bx, by, board, spec.footprint_radius + SHELF_EXIT_MARGIN)
     raised = ((gx, gy, gz + SHELF_RISE), orn)
     out = ((gx + bx * retreat, gy + by * retreat, gz + SHELF_RISE), orn)
     lift = ((out[0][0], out[0][1], gz + SHELF_RISE + SHELF_OUT_LIFT), orn)
     # The pre-grasp in front of the board, so the motion planner reaches open space and the
     # straight approach does the rest beneath the board (1 s of planning rarely threaded it).
-    pre = max(PRE_GRASP_BACKOFF, _exit_distance(gx, gy, bx, by, board, SHELF_EXIT_MARGIN))
+    pre = max(PRE_GRASP_BACKOFF, exit_distance(gx, gy, bx, by, board, SHELF_EXIT_MARGIN))
     return Grasp(grasp.kind, grasp.pose, grasp.backed_off(pre).pre_pose, lift, grasp.heading, (raised, out),
                  grasp.width)
 

@@ -87,7 +87,7 @@ def handover(tk: MotionToolkit, task: Task) -> Acknowledgement:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {taker.value} arm is not empty")
     plans = _giver_plans(tk, giver, taker, oid)
     if not plans:
-        return acknowledge(AckStatus.NO_IK, task, ep, f"no handover pose for {oid}" + _back_note(tk, ep, giver, oid))
+        return acknowledge(AckStatus.NO_IK, task, ep, f"no handover pose for {oid}" + _kept_note(giver, oid))
     path = None
     for hp in plans[:2]:
         path = tk.plan(ep, giver, tk.kb.arm_joints(giver), hp.q_giver, f"carry {oid} to handover")
@@ -95,7 +95,7 @@ def handover(tk: MotionToolkit, task: Task) -> Acknowledgement:
             break
     if path is None:
         return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path bringing {oid} to the handover pose"
-                           + _back_note(tk, ep, giver, oid))
+                           + _kept_note(giver, oid))
     if not tk.carry(ep, giver, path):
         retreat_to_home(tk, ep, giver)
         return slipped(tk, ep, task)
@@ -131,6 +131,13 @@ def _take(tk: MotionToolkit, ep: Episode, task: Task, giver: Arm, taker: Arm, oi
         return acknowledge(AckStatus.SUCCESS, task, ep, f"handed {oid} from the {giver.value} to the {taker.value} arm")
     return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"the {taker.value} arm found no way to take {oid}"
                        + _back_note(tk, ep, giver, oid))
+
+
+def _kept_note(giver: Arm, oid: str) -> str:
+    """Nothing moved yet: the giver keeps the object, for the domain's alternative to the handover
+    (the left arm's table buffer) or, failing that, the next graph's resume from the hand.  Putting
+    it back here would leave that alternative nothing to place, and the next graph the same choice."""
+    return f"; {oid} stays in the {giver.value} hand"
 
 
 def _back_note(tk: MotionToolkit, ep: Episode, giver: Arm, oid: str) -> str:

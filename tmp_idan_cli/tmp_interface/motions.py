@@ -29,6 +29,10 @@ SEED_MODULUS = 2**32 - 2
 # limits.idle_retries' other half: a query that failed before (same arm, same purpose) gets twice
 # the budget of its last try, up to this many doublings, so a retried graph is not a mere repeat.
 MAX_BUDGET_DOUBLINGS = 4
+# A joint the simulator holds against its limit reads a hair beyond it (w1 at -1.5708 against the
+# URDF's -1.5707963 after a side grasp beneath a shelf board): the planner would reject such a
+# start as outside the limits, with no check made.  Values this close are clamped onto the limit.
+LIMIT_TOLERANCE = 1e-3
 
 
 @dataclass
@@ -104,6 +108,7 @@ class MotionToolkit:
     def plan(self, episode: Episode, arm: Arm, start: Sequence[float], goal: Sequence[float], purpose: str,
              ignored_objects: Iterable[str] = ()) -> tuple[Config, ...] | None:
         space = self.world.space(arm, ignored_objects)
+        start, goal = clamp_near_limits(start, space.lower, space.upper), clamp_near_limits(goal, space.lower, space.upper)
         time_s, checks = self.budget(arm, purpose)
         with self.world.saved():
             result = plan_motion(space, start, goal, planner=self.planner, time_limit_s=time_s,
@@ -175,6 +180,13 @@ def acknowledge(status: AckStatus, task: Task, episode: Episode, message: str = 
                 faults: tuple[str, ...] = ()) -> Acknowledgement:
     return Acknowledgement(status=status, task=task, message=message, attempts=tuple(episode.attempts),
                            executions=episode.executions, execution_s=episode.execution_s, faults=faults)
+
+
+def clamp_near_limits(q: Sequence[float], lower: Sequence[float], upper: Sequence[float],
+                      tolerance: float = LIMIT_TOLERANCE) -> Config:
+    """``q`` with every value within ``tolerance`` outside its limit moved onto it; farther ones kept."""
+    return tuple(lo if lo - tolerance <= v < lo else hi if hi < v <= hi + tolerance else v
+                 for v, lo, hi in zip(q, lower, upper))
 
 
 def joint_distance(a: Sequence[float], b: Sequence[float]) -> float:

@@ -115,9 +115,15 @@ BUFFER_FRONT_MARGIN = 0.05  # as the clutter: no object within 5 cm of the table
 
 
 def buffer_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float]], radius: float,
-                 target_xy: tuple[float, float], side: float) -> list[tuple[float, float]]:
+                 target_xy: tuple[float, float], side: float, *, back_first: bool = False) -> list[tuple[float, float]]:
     """Free table spots out of the target's way: far from it, out of the strip between it and the
-    robot, the ``side``'s edge (+1 left, -1 right) first, then nearest the robot (easy to reach)."""
+    robot, the ``side``'s edge (+1 left, -1 right) first, then nearest the robot (easy to reach).
+
+    ``back_first`` (beneath a shelf board, where every hand comes in horizontally from the front):
+    farthest from the robot first instead, so that a buffered object stands in no hand's way to
+    the objects behind it (on shelf-30 a buffer in front of the rows blocked, and was knocked over
+    by, the next side grasps).
+    """
     occ = list(occupied)
     (x0, x1), (y0, y1) = ((table.center[0] - table.size[0] / 2 + BUFFER_FRONT_MARGIN, table.center[0] + table.size[0] / 2),
                           (table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2))
@@ -134,4 +140,5 @@ def buffer_spots(table: RegionSpec, occupied: Iterable[tuple[float, float, float
                 continue
             if all(math.dist(s, (x, y)) > r + radius + 0.012 for x, y, r in occ):
                 spots.append(s)
-    return sorted(spots, key=lambda s: (-side * round(s[1], 4), round(s[0], 4)))
+    depth = -1.0 if back_first else 1.0
+    return sorted(spots, key=lambda s: (-side * round(s[1], 4), depth * round(s[0], 4)))

@@ -8,15 +8,21 @@ the hand and the domain's ``held_*`` entry hyper-arcs let the next graph resume 
 
 from __future__ import annotations
 
+import contextlib
+import math
+
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge
-from tmp_idan_cli.tmp_interface.place_search import PlacePlan, place_plans
+from tmp_idan_cli.tmp_interface.grasps import SHELF_EXIT_MARGIN, exit_distance
+from tmp_idan_cli.tmp_interface.place_search import HORIZONTAL, PlacePlan, place_plans
 from tmp_idan_cli.tmp_interface.placements import lifted, spots_around, table_spots
 from tmp_idan_cli.world import baxter_model as bm
+from tmp_idan_cli.world.transforms import axis
 
 MAX_PLANNED = 2
 RETREAT_HEIGHT = 0.08
+RELEASED_REACH = 0.06  # an object whose centre is this close to the gripper may touch its open fingers
 
 
 def put_back_note(tk: MotionToolkit, oid: str) -> str:
@@ -74,6 +80,7 @@ def retreat_to_home(tk: MotionToolkit, ep: Episode, arm: Arm) -> None:
     Not reaching home is no failure of the skill: the object is where it should be, and the next
     query simply starts from wherever the arm is.
     """
+    _out_from_beneath_board(tk, ep, arm)
     q = tk.kb.arm_joints(arm)
     up = tk.line(arm, q, tk.world.gripper_pose(arm), lifted(tk.world.gripper_pose(arm), RETREAT_HEIGHT))
     if up is not None:
@@ -83,6 +90,33 @@ def retreat_to_home(tk: MotionToolkit, ep: Episode, arm: Arm) -> None:
     if path is not None:
         tk.execute(ep, arm, path)
     tk.refresh()
+
+
+def _out_from_beneath_board(tk: MotionToolkit, ep: Episode, arm: Arm) -> None:
+    """A horizontal hand beneath a shelf board backs out along its approach before anything else.
+
+    Straight up it would meet the board, and a planned path from there rarely threads out; the
+    way the hand came in is free, and the open fingers may brush the object they just let go of.
+    """
+    board = tk.sim.scene.shelf_board
+    (x, y, z), orn = tk.world.gripper_pose(arm)
+    if board is None or not board.covers(x, y, SHELF_EXIT_MARGIN) or z > board.bottom:
+        return
+    a = axis(orn, 2)
+    h = math.hypot(a[0], a[1])
+    if h < HORIZONTAL:
+        return
+    bx, by = -a[0] / h, -a[1] / h
+    d = exit_distance(x, y, bx, by, board, SHELF_EXIT_MARGIN)
+    # the object just let go of (or missed) is the one nearest the fingers
+    near = min(tk.kb.observation.objects.values(), key=lambda o: math.dist(o.position[:2], (x, y)), default=None)
+    with contextlib.ExitStack() as stack:
+        if near is not None and math.dist(near.position[:2], (x, y)) < RELEASED_REACH:
+            stack.enter_context(tk.world.touching_allowed(arm, near.id))
+        back = tk.line(arm, tk.kb.arm_joints(arm), ((x, y, z), orn), ((x + bx * d, y + by * d, z), orn))
+    if back is not None:
+        tk.execute(ep, arm, back, slow=True)
+        tk.refresh()
 
 
 def slipped(tk: MotionToolkit, ep: Episode, task: Task) -> Acknowledgement:

@@ -1,0 +1,79 @@
+"""Setting objects down beneath a shelf board (the pick's way out reversed), on the real robot model.
+
+Beneath the board no hand can come down from above: the left arm's table buffer and the put-back
+after a failed place both slide the object in horizontally from in front of the board.  Where the
+object and the hand end up is read back from the simulator.
+"""
+
+from __future__ import annotations
+
+import math
+
+from conftest import LIMITS
+
+from tmp_idan_cli.perception.scene_perception import Location
+from tmp_idan_cli.schema.domain import Arm, Place
+from tmp_idan_cli.task_planner.protocol import AckStatus, Task
+from tmp_idan_cli.tmp_interface.interface import TmpInterface
+from tmp_idan_cli.tmp_interface.motions import clamp_near_limits
+from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec
+
+SHELF = SceneSpec(
+    objects=(
+        ObjectSpec("red", "cylinder", (0.85, 0.05), radius=0.018, height=0.10, color="red"),
+        ObjectSpec("front", "cylinder", (0.77, 0.05), radius=0.018, height=0.10, color="blue"),
+        ObjectSpec("side", "cylinder", (0.78, 0.22), radius=0.016, height=0.12, color="green"),
+    ),
+    target="red",
+    table=RegionSpec((0.785, 0.0), (0.25, 0.90), -0.10),
+    ceiling=0.18,
+    grasps=("side",),
+    limits=LIMITS,
+    seed=3,
+)
+
+
+def _under_board(tmpi: TmpInterface, xy: tuple[float, float]) -> bool:
+    board = tmpi.sim.scene.shelf_board
+    assert board is not None
+    return board.covers(xy[0], xy[1])
+
+
+def test_the_left_arm_buffers_its_object_beneath_the_board_and_backs_out() -> None:
+    with TmpInterface(SHELF) as tmpi:
+        assert tmpi.execute(Task("pick", "side", Arm.LEFT)).ok
+        ack = tmpi.execute(Task("place", "side", Arm.LEFT, Place.TABLE))
+        assert ack.status is AckStatus.SUCCESS, ack.message
+        (x, y, _), _ = tmpi.sim.object_pose("side")
+        assert tmpi.knowledge.location("side") is Location.TABLE  # upright on the shelf
+        assert _under_board(tmpi, (x, y)) and math.dist((x, y), (0.85, 0.05)) >= 0.15  # out of the target's way
+        assert tmpi.sim.holding(Arm.LEFT) is None
+        (gx, gy, _), _ = tmpi.toolkit.world.gripper_pose(Arm.LEFT)
+        assert not _under_board(tmpi, (gx, gy))  # the hand left the board's footprint
+        for oid in ("red", "front"):  # nothing else was disturbed
+            assert tmpi.knowledge.location(oid) is Location.TABLE
+
+
+def test_a_failed_place_puts_the_object_back_beneath_the_board(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    with TmpInterface(SHELF) as tmpi:
+        tk = tmpi.toolkit
+        assert tmpi.execute(Task("pick", "front", Arm.RIGHT)).ok
+        real_plan = tk.plan
+
+        def no_way_to_storage(episode, arm, start, goal, purpose, *rest):  # type: ignore[no-untyped-def]
+            return None if purpose == "carry front to storage" else real_plan(episode, arm, start, goal, purpose, *rest)
+
+        monkeypatch.setattr(tk, "plan", no_way_to_storage)
+        ack = tmpi.execute(Task("place", "front", Arm.RIGHT, Place.STORAGE))
+        assert ack.status is AckStatus.NO_MOTION_PLAN and ack.message.endswith("; put back where it was picked")
+        (x, y, _), _ = tmpi.sim.object_pose("front")
+        assert tmpi.knowledge.location("front") is Location.TABLE and _under_board(tmpi, (x, y))
+        assert math.dist((x, y), (0.77, 0.05)) < 0.13  # its own spot or one of the rings around it
+        assert tmpi.sim.holding(Arm.RIGHT) is None
+
+
+def test_a_joint_a_hair_beyond_its_limit_is_clamped_onto_it_for_the_planner() -> None:
+    lower, upper = (-1.5707963, -1.0), (2.0, 1.0)
+    assert clamp_near_limits((-1.5708, 0.5), lower, upper) == (-1.5707963, 0.5)
+    assert clamp_near_limits((0.0, 1.0004), lower, upper) == (0.0, 1.0)
+    assert clamp_near_limits((-1.7, 1.2), lower, upper) == (-1.7, 1.2)  # farther out: left for the planner to refuse
