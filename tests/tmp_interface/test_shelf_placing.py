@@ -10,23 +10,23 @@ from __future__ import annotations
 import math
 
 from conftest import LIMITS
+from scene_objects import cylinder
 
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm, Place
+from tmp_idan_cli.schema.scenario import Scene, Table
 from tmp_idan_cli.task_planner.protocol import AckStatus, Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
 from tmp_idan_cli.tmp_interface.motions import clamp_near_limits
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec
 
-SHELF = SceneSpec(
+SHELF = Scene(
     objects=(
-        ObjectSpec("red", "cylinder", (0.85, 0.05), radius=0.018, height=0.10, color="red"),
-        ObjectSpec("front", "cylinder", (0.77, 0.05), radius=0.018, height=0.10, color="blue"),
-        ObjectSpec("side", "cylinder", (0.78, 0.22), radius=0.016, height=0.12, color="green"),
+        cylinder("red", (0.85, 0.05), radius=0.018, height=0.10, color="red"),
+        cylinder("front", (0.77, 0.05), radius=0.018, height=0.10, color="blue"),
+        cylinder("side", (0.78, 0.22), radius=0.016, height=0.12, color="green"),
     ),
     target="red",
-    table=RegionSpec((0.785, 0.0), (0.25, 0.90), -0.10),
-    ceiling=0.18,
+    table=Table(center=(0.785, 0.0), size=(0.25, 0.90), height=-0.10, ceiling=0.18),
     grasps=("side",),
     limits=LIMITS,
     seed=3,

@@ -22,7 +22,7 @@ from tmp_idan_cli.tmp_interface.placements import (
     gripper_targets,
     object_place_pose,
 )
-from tmp_idan_cli.world.specs import ShelfBoard
+from tmp_idan_cli.schema.scenario import ShelfBoard
 from tmp_idan_cli.world.transforms import Pose, axis
 
 MAX_CANDIDATES = 3  # placements kept for planning once found (IK is the cost of finding more)
