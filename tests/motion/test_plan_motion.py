@@ -9,6 +9,7 @@ from worlds import ARM_GOAL, ARM_START, BoxWorld, arm, arm_narrow, gap_wall, ope
 
 from tmp_idan_cli.motion.path_check import densify, path_is_valid, path_length
 from tmp_idan_cli.motion.planner import DIRECT, default_max_checks
+from tmp_idan_cli.motion.planners import DEFAULT_PLANNER
 from tmp_idan_cli.motion.protocol import ConfigurationSpace, resolution_of
 from tmp_idan_cli.motion.result import MotionStatus
 
@@ -38,7 +39,7 @@ def test_solved_path_runs_from_start_to_goal_and_is_valid_densely(case: str) -> 
     result = plan(world, start, goal, max_checks=budget)
     assert result.validity_checks == world.checks  # every call counted, nothing else
     assert_good_path(world, result, start, goal)
-    assert result.planner == "RRTConnect"
+    assert result.planner == DEFAULT_PLANNER
     assert result.time_s > 0
 
 
@@ -63,7 +64,7 @@ def test_try_direct_false_still_plans() -> None:
     world = open_square()
     result = plan(world, (0.1, 0.2), (0.8, 0.7), try_direct=False)
     assert_good_path(world, result, (0.1, 0.2), (0.8, 0.7))
-    assert result.planner == "RRTConnect"
+    assert result.planner == DEFAULT_PLANNER
 
 
 def test_an_enclosed_goal_gives_no_path_within_the_budget() -> None:
@@ -222,7 +223,7 @@ def test_a_path_failing_the_dense_recheck_is_never_returned(monkeypatch) -> None
     result = plan(gap_wall(), start, goal)
     assert result.status is MotionStatus.NO_PATH
     assert result.path == ()
-    assert result.message == "RRTConnect's path failed the dense re-check"
+    assert result.message == f"{DEFAULT_PLANNER}'s path failed the dense re-check"
 
 
 def test_a_locked_joint_and_numpy_inputs_are_accepted() -> None:

@@ -43,7 +43,7 @@ def test_anytime_lets_an_optimizing_planner_spend_the_budget() -> None:
 
 
 def test_the_registry_lists_the_default_first_and_rejects_unknown_names() -> None:
-    assert planner_names()[0] == DEFAULT_PLANNER == "RRTConnect"
+    assert planner_names()[0] == DEFAULT_PLANNER == "RRTConnect+BKPIECE1"
     assert {"RRT", "RRTstar", "PRM", "KPIECE1", "BKPIECE1", "LBKPIECE1", "BITstar"} <= set(planner_names())
     with pytest.raises(ValueError, match="unknown planner 'EST'"):
         get_spec("EST")

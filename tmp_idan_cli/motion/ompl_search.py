@@ -13,14 +13,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 from ompl import base as ob
 from ompl import geometric as og
 from ompl import util as ou
 
-from tmp_idan_cli.motion.budget import CheckBudget
-from tmp_idan_cli.motion.planners import PlannerSpec, make_planner
+from tmp_idan_cli.motion.budget import CheckBudget, StopReason
+from tmp_idan_cli.motion.planners import PlannerSpec, get_spec, make_planner
 from tmp_idan_cli.motion.protocol import ConfigurationSpace
 
 Config = tuple[float, ...]
@@ -127,22 +127,22 @@ def search(
         objective = ob.PathLengthOptimizationObjective(si)
         objective.setCostThreshold(ob.Cost(math.inf))
         setup.setOptimizationObjective(objective)
-    planner = make_planner(spec, si)
-    if range_fraction is not None and hasattr(planner, "setRange"):
-        planner.setRange(range_fraction * extent)
-    setup.setPlanner(planner)
+    planners = [make_planner(spec, si)]
+    if spec.partner is not None:
+        planners.append(make_planner(get_spec(spec.partner), si))
+    for planner in planners:
+        if range_fraction is not None and hasattr(planner, "setRange"):
+            planner.setRange(range_fraction * extent)
+    setup.setPlanner(planners[0])
+    pdef = setup.getProblemDefinition()
 
-    stop = ob.plannerNonTerminatingCondition()
-    budget.on_stop = stop.terminate
     guard = ob.timedPlannerTerminationCondition(time_limit_s * _GUARD_FACTOR + _GUARD_SLACK_S)
-    ptc = ob.plannerOrTerminationCondition(stop, guard)
-    first = None
-    if not anytime:
-        # AORRTC ignores the objective's threshold: end on the first exact solution it reports.
-        first = ob.exactSolnPlannerTerminationCondition(setup.getProblemDefinition())
-        ptc = ob.plannerOrTerminationCondition(ptc, first)
     try:
-        status = str(setup.solve(ptc))
+        if len(planners) == 1:
+            status = _solve_alone(setup, budget, guard, anytime)
+        else:
+            setup.setup()
+            status = _solve_in_turns(planners, pdef, budget, guard, spec.turn_checks)
         raw: tuple[Config, ...] | None = None
         simplified: tuple[Config, ...] | None = None
         if budget.error is None and setup.haveExactSolutionPath():
@@ -156,7 +156,65 @@ def search(
         return SearchOutcome(raw=raw, simplified=simplified, status=status)
     finally:
         budget.on_stop = None
-        del setup, si, planner, a, b, state_space, bounds, objective, stop, guard, first, ptc
+        del setup, si, planners, pdef, a, b, state_space, bounds, objective, guard
+
+
+def _solve_alone(setup: Any, budget: CheckBudget, guard: Any, anytime: bool) -> str:
+    """One planner's ``solve`` until a solution (or, ``anytime``, the end of the budget)."""
+    stop = ob.plannerNonTerminatingCondition()
+    budget.on_stop = stop.terminate
+    ptc = ob.plannerOrTerminationCondition(stop, guard)
+    first = None
+    if not anytime:
+        # AORRTC ignores the objective's threshold: end on the first exact solution it reports.
+        first = ob.exactSolnPlannerTerminationCondition(setup.getProblemDefinition())
+        ptc = ob.plannerOrTerminationCondition(ptc, first)
+    try:
+        return str(setup.solve(ptc))
+    finally:
+        budget.on_stop = None
+        del stop, ptc, first
+
+
+def _solve_in_turns(planners: list[Any], pdef: Any, budget: CheckBudget, guard: Any, turn_checks: int,
+                    first_solution: Callable[[Any], Any] = ob.exactSolnPlannerTerminationCondition) -> str:
+    """The planners take turns of ``turn_checks`` checks each on one problem until one solves it.
+
+    Each keeps its trees between turns (OMPL's ``solve`` resumes), so a query costs about twice
+    what the better planner alone would need: RRTConnect and BKPIECE1 fail on different queries.
+    Turns end on check counts, so the result reproduces like a single planner's.
+    ``first_solution(pdef)`` is the condition that ends a turn on a solution (tests replace it).
+    """
+    cap = budget.max_checks
+    status = "Timeout"
+    for planner in planners[1:]:  # the first is set up by its SimpleSetup
+        planner.setProblemDefinition(pdef)
+        planner.setup()
+    idle = [False] * len(planners)
+    turn = 0
+    while not all(idle):
+        k = turn % len(planners)
+        turn += 1
+        if idle[k]:
+            continue
+        if budget.count >= cap or budget.stopped not in (None, StopReason.CHECKS):
+            break
+        budget.restart(min(budget.count + turn_checks, cap))
+        stop = ob.plannerNonTerminatingCondition()
+        budget.on_stop = stop.terminate
+        first = first_solution(pdef)
+        ptc = ob.plannerOrTerminationCondition(ob.plannerOrTerminationCondition(stop, guard), first)
+        before = budget.count
+        try:
+            status = str(planners[k].solve(ptc))
+        finally:
+            budget.on_stop = None
+            del stop, first, ptc
+        if pdef.hasExactSolution():
+            break
+        idle[k] = budget.count == before  # a planner that checks nothing more would spin forever
+    budget.restart(cap)
+    return status
 
 
 def _simplify(si: Any, path: Any, budget: CheckBudget, n: int) -> tuple[Config, ...] | None:

@@ -12,6 +12,7 @@ checks (reproducible) and a wall-clock bound (a safety net).
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from typing import Any, Callable, Sequence
 
@@ -86,6 +87,7 @@ def plan_motion(
     """
     t0 = time.perf_counter()
     spec = get_spec(planner)
+    solo = dataclasses.replace(spec, partner=None)
     coarse = COARSE_FACTOR if coarse is None else coarse
     range_fraction = RANGE_FRACTION if range_fraction is None else range_fraction
     n = dimension(space)
@@ -139,8 +141,12 @@ def plan_motion(
     ompl_search.set_quiet(debug)
     ompl_search.seed_rng(seed)
 
-    def run(a: Config, b: Config, factor: float, share: int, first: bool = False) -> Any:
+    def run(a: Config, b: Config, factor: float, share: int, first: bool = False, alone: bool = False) -> Any:
         """One search from a to b at ``factor`` times the resolution, on ``share`` more checks.
+
+        ``alone``: without the planner's partner, for the repairs and the full-resolution fallback:
+        as good on bench-motion (233/240 solved over four seed sets either way) and better through
+        the narrow doors of the 2-D test worlds, where turns halve RRTConnect's share.
 
         The first search counts the checks already made (start, goal, straight line) against its
         share, as the single search always did: with ``coarse=1`` results stay as they were. No
@@ -154,7 +160,7 @@ def plan_motion(
             simplify_cap = min(budget.count + share + int(SIMPLIFY_SHARE * checks), checks)
         with sigint_stops(budget):
             outcome = ompl_search.search(
-                space, a, b, spec, budget,
+                space, a, b, solo if alone else spec, budget,
                 resolution=step * factor, time_limit_s=time_limit_s, anytime=anytime,
                 simplify_max_checks=simplify_cap if simplify else None,
                 range_fraction=range_fraction,
@@ -188,7 +194,7 @@ def plan_motion(
             if motion_is_valid(budget.unbudgeted, a, b, step):
                 out.append(b)
                 continue
-            sub = run(a, b, 1.0, max(2, search_checks // REPAIR_DIVISOR))
+            sub = run(a, b, 1.0, max(2, search_checks // REPAIR_DIVISOR), alone=True)
             piece = dense_valid((sub.simplified, sub.raw), a, b) if sub.raw is not None else None
             if piece is None:
                 return None
@@ -207,7 +213,7 @@ def plan_motion(
     if path is None and coarse > 1.0:
         path = repair(_pin_ends(outcome.simplified or outcome.raw, q0, q1))
         if path is None:  # a segment could not be repaired: one search at the full resolution
-            outcome = run(q0, q1, 1.0, search_checks)
+            outcome = run(q0, q1, 1.0, search_checks, alone=True)
             if outcome.raw is not None:
                 path = dense_valid((outcome.simplified, outcome.raw), q0, q1)
     if path is not None:

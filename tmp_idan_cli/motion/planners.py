@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-DEFAULT_PLANNER = "RRTConnect"
+DEFAULT_PLANNER = "RRTConnect+BKPIECE1"
 
 
 @dataclass(frozen=True)
@@ -26,6 +26,8 @@ class PlannerSpec:
     summary: str
     optimizing: bool = False
     reproducible: bool = True
+    partner: str | None = None  # a second registered planner that takes turns with this one
+    turn_checks: int = 0  # validity checks per turn when there is a partner
 
 
 # Measured on the OMPL 2.0.1 Python bindings: these are the geometric planners they expose
@@ -35,7 +37,13 @@ class PlannerSpec:
 PLANNERS: dict[str, PlannerSpec] = {
     spec.name: spec
     for spec in (
-        PlannerSpec("RRTConnect", "RRTConnect", "bidirectional RRT, greedy connect (default)"),
+        # Measured with `tmp-idan bench-motion` (60 blocked queries, seeds 0, +1000, +2000, +3000):
+        # RRTConnect alone solved 56/60 (median 539-801 checks); in turns of 300 checks with
+        # BKPIECE1, which finds the shelf carries RRTConnect misses, 57-60/60 (median 391-658).
+        # Turns of 100 checks solved 54/60: BKPIECE1 needs a few hundred checks to spread out.
+        PlannerSpec("RRTConnect+BKPIECE1", "RRTConnect", "RRTConnect and BKPIECE1 in turns (default)",
+                    partner="BKPIECE1", turn_checks=300),
+        PlannerSpec("RRTConnect", "RRTConnect", "bidirectional RRT, greedy connect"),
         PlannerSpec("RRT", "RRT", "single-tree RRT with goal bias"),
         PlannerSpec("KPIECE1", "KPIECE1", "projection-grid exploration"),
         PlannerSpec("BKPIECE1", "BKPIECE1", "bidirectional KPIECE"),
