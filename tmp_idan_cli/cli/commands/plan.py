@@ -132,7 +132,7 @@ def _run(options: dict[str, Any], *, traced: bool) -> None:
     plan_options = PlanOptions(**options)
     if not PLANNERS[plan_options.planner].reproducible:
         click.echo(f"tmp-idan: warning: {plan_options.planner} depends on thread timing; the same seed "
-                   "may not give the same plan (RRTConnect does)", err=True)
+                   "may not give the same plan (the default does)", err=True)
     cancel = Cancel()
     try:
         if traced:
