@@ -2,12 +2,13 @@
 
 Order of work: bounds and validity of start and goal, the straight line (returned as is when
 valid), one OMPL search (the default's two planners in turns) whose motions are checked
-``COARSE_FACTOR`` times coarser than the space's resolution, simplification, then a dense
-joint-space re-check of the path that is returned, at the full resolution; the simplified path falls back to the raw one if it fails that re-check, and
-a path that still clips something is repaired segment by segment by full-resolution searches (a
-last full-resolution search from start to goal if a repair fails). Every path returned has passed
-the dense re-check against the space's own ``is_valid``. All of it runs on one budget of validity
-checks (reproducible) and a wall-clock bound (a safety net).
+``COARSE_FACTOR`` times coarser than the space's resolution, simplification, then a dense joint-
+space re-check of the path that is returned, at the full resolution; the simplified path falls back
+to the raw one if it fails that re-check, and a path that still clips something is repaired segment
+by segment by full-resolution searches (a last full-resolution search from start to goal if a
+repair fails). Every path returned has passed the dense re-check against the space's own
+``is_valid``. All of it runs on one budget of validity checks (reproducible) and a wall-clock bound
+(a safety net).
 """
 
 from __future__ import annotations
