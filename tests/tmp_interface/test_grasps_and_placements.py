@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import math
 
+import pytest
+
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import SHELF_RISE
 from tmp_idan_cli.tmp_interface.grasps import (
     LIFT_HEIGHT,
     PRE_GRASP_BACKOFF,
+    SHELF_EXIT_TURNS,
     SIDE_HEADINGS,
     TOP_DEPTH,
     GraspAccess,
@@ -126,6 +129,16 @@ def test_beneath_a_board_grasps_are_side_ones_carried_out_before_the_lift() -> N
             assert lift[0][:2] == out[0][:2] and lift[0][2] > out[0][2]
             # and nothing on the way rises to the board
             assert all(p[0][2] + CYL.height / 2 < BOARD.bottom for p in g.lift_waypoints[:2])
+        # each grasp leaves straight back along its approach first, then slanted to either side
+        # (a hand near the body may not back straight out: no IK past x 0.68 on shelf-30)
+        open_table = [g for g in grasp_candidates(CYL, CENTER, 0.0, arm) if g.kind == "side"]
+        assert len(grasps) == len(SHELF_EXIT_TURNS) * len(open_table)
+        for i, g in enumerate(grasps):
+            raised, out, _ = g.lift_waypoints
+            way = math.atan2(out[0][1] - raised[0][1], out[0][0] - raised[0][0])
+            back = math.atan2(-g.approach[1], -g.approach[0])
+            turn = math.remainder(way - back, math.tau)
+            assert turn == pytest.approx(SHELF_EXIT_TURNS[i % len(SHELF_EXIT_TURNS)], abs=1e-6)
 
 
 def test_objects_off_the_board_lift_straight_up() -> None:

@@ -55,6 +55,11 @@ SHELF_EXIT_MARGIN = 0.03  # a carried object leaves the board's footprint by thi
 # the shelf's edge, and the motion planner does the rest (a full LIFT_HEIGHT there put the left
 # arm into the right hand, waiting at home, for objects right of the middle)
 SHELF_OUT_LIFT = 0.05
+# The way out from beneath the board: straight back along the approach first, then slanted.  A hand
+# holding a back-row object at x 0.85 horizontally cannot back straight out past x 0.68 (no IK:
+# the left wrist's w1 at its limit, measured on shelf-30's front row at y 0.08), but slanted
+# toward either side it reaches the board's edge.
+SHELF_EXIT_TURNS = (0.0, math.radians(35), math.radians(-35))
 
 
 @dataclass(frozen=True)
@@ -149,15 +154,18 @@ def exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, m
     return out
 
 
-def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard) -> Grasp:
+def under_board(grasp: Grasp, spec: ObjectSpec, center: Vec3, board: ShelfBoard, exit_turn: float = 0.0) -> Grasp:
     """The side grasp beneath ``board``: its pre-grasp in front of the board, and the carry out.
 
-    The carried object rises, retreats along the approach until clear of the board, then lifts a little.
+    The carried object rises, retreats along the approach (turned by ``exit_turn`` about the
+    vertical, the hand's heading kept) until clear of the board, then lifts a little.
     """
     (gx, gy, gz), orn = grasp.pose
     a = grasp.approach
     norm = math.hypot(a[0], a[1])
-    bx, by = -a[0] / norm, -a[1] / norm  # back along the approach: the way the hand came in is free
+    c, s = math.cos(exit_turn), math.sin(exit_turn)
+    # back along the approach: the way the hand came in is free
+    bx, by = (-a[0] * c + a[1] * s) / norm, (-a[0] * s - a[1] * c) / norm
     retreat = exit_distance(center[0], center[1], bx, by, board, spec.footprint_radius + SHELF_EXIT_MARGIN)
     raised = ((gx, gy, gz + SHELF_RISE), orn)
     out = ((gx + bx * retreat, gy + by * retreat, gz + SHELF_RISE), orn)
@@ -265,5 +273,5 @@ def grasp_candidates(spec: ObjectSpec, center: Vec3, yaw: float, arm: Arm,
         board = access.board
         sides = side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm])
         out += sides if board is None or not board.covers(center[0], center[1], spec.footprint_radius) else [
-            under_board(g, spec, center, board) for g in sides]
+            under_board(g, spec, center, board, turn) for g in sides for turn in SHELF_EXIT_TURNS]
     return out
