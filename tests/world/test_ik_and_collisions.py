@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import pytest
+
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.world import baxter_model as bm
 from tmp_idan_cli.world.ik import forward, solve_ik
@@ -81,6 +83,24 @@ def test_saved_restores_joints_and_poses(world) -> None:  # type: ignore[no-unty
         world.set_object_pose("g1", ((0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0)))
     assert world.arm_config(Arm.RIGHT) == q0
     assert world.object_pose("g1") == pose0
+
+
+def test_nested_saved_blocks_each_restore_what_they_began_with(world) -> None:  # type: ignore[no-untyped-def]
+    q0, pose0, fingers0 = world.arm_config(Arm.RIGHT), world.object_pose("g1"), world.finger_config(Arm.LEFT)
+    moved = ((0.1, 0.2, 0.5), (0.0, 0.0, 0.0, 1.0))
+    with world.saved():
+        with world.saved():
+            world.set_arm(Arm.RIGHT, [0.1] * 7)
+            world.set_object_pose("g1", moved)
+            world.set_fingers(Arm.LEFT, (0.0, 0.0))
+        assert world.arm_config(Arm.RIGHT) == q0 and world.object_pose("g1") == pose0
+        assert world.finger_config(Arm.LEFT) == fingers0
+        world.set_arm(Arm.RIGHT, [0.2] * 7)  # changed in the outer block only after the inner one ended
+        with world.saved():
+            world.set_arm(Arm.RIGHT, [0.3] * 7)
+            world.set_object_pose("g1", moved)
+        assert world.arm_config(Arm.RIGHT) == pytest.approx([0.2] * 7) and world.object_pose("g1") == pose0
+    assert world.arm_config(Arm.RIGHT) == q0 and world.object_pose("g1") == pose0
 
 
 def test_arm_space_implements_the_motion_protocol(world) -> None:  # type: ignore[no-untyped-def]

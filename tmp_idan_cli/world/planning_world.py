@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import contextlib
 from dataclasses import dataclass
-from typing import Iterable, Iterator, Sequence
+from typing import Callable, Iterable, Iterator, Sequence
 
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.world import baxter_model as bm
@@ -50,6 +50,10 @@ class PlanningWorld(ClientQueries):
         self._object_of_body = {b: oid for oid, b in self.bodies.objects.items()}
         self._held: dict[Arm, _Held] = {}
         self._arm_joints = {arm: list(self.ix.arm_joints(arm)) for arm in Arm}
+        # One record per open ``saved()`` block: what it must restore, read just before the block
+        # first changes it (joints, object poses).  A probe moves one arm and a few objects of 64,
+        # and reading and restoring all of them on every probe cost 9 % of a dense run.
+        self._saves: list[dict[object, object]] = []
         for arm in Arm:
             self.set_arm(arm, bm.home(arm))
             self.open_fingers(arm)
@@ -84,11 +88,21 @@ class PlanningWorld(ClientQueries):
     def arm_limits(self, arm: Arm) -> tuple[tuple[float, ...], tuple[float, ...]]:
         return self.ix.arm_limits(arm)
 
+    def _changing(self, key: tuple[str, object], read: Callable[[], object]) -> None:
+        """Record ``key``'s current value in every open ``saved()`` block that has not yet got it."""
+        for record in self._saves:
+            if key not in record:
+                record[key] = read()
+
     def set_arm(self, arm: Arm, q: Sequence[float]) -> None:
+        if self._saves:
+            self._changing(("arm", arm), lambda: self.arm_config(arm))
         self.p.resetJointStatesMultiDof(self.robot, self._arm_joints[arm], [[float(v)] for v in q],
                                         physicsClientId=self.client)
 
     def set_fingers(self, arm: Arm, values: Sequence[float]) -> None:
+        if self._saves:
+            self._changing(("fingers", arm), lambda: self.finger_config(arm))
         self.p.resetJointStatesMultiDof(self.robot, list(self.ix.finger_joints(arm)), [[float(v)] for v in values],
                                         physicsClientId=self.client)
 
@@ -96,7 +110,13 @@ class PlanningWorld(ClientQueries):
         a, b = self.ix.finger_joints(arm)
         self.set_fingers(arm, (self.ix.upper[a], self.ix.lower[b]))
 
+    def finger_config(self, arm: Arm) -> tuple[float, ...]:
+        states = self.p.getJointStates(self.robot, list(self.ix.finger_joints(arm)), physicsClientId=self.client)
+        return tuple(s[0] for s in states)
+
     def set_object_pose(self, object_id: str, pose: Pose) -> None:
+        if self._saves:
+            self._changing(("object", object_id), lambda: self.object_pose(object_id))
         self.p.resetBasePositionAndOrientation(self.bodies.objects[object_id], pose[0], pose[1],
                                                physicsClientId=self.client)
 
@@ -117,8 +137,7 @@ class PlanningWorld(ClientQueries):
             if resized or known is None:
                 self.specs[spec.id] = spec
         for oid, body in self.bodies.objects.items():
-            pos, orn = poses.get(oid, ((0.0, 0.0, -20.0 - body), (0.0, 0.0, 0.0, 1.0)))
-            self.p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.client)
+            self.set_object_pose(oid, poses.get(oid, ((0.0, 0.0, -20.0 - body), (0.0, 0.0, 0.0, 1.0))))
 
     @property
     def held(self) -> dict[Arm, str]:
@@ -150,19 +169,23 @@ class PlanningWorld(ClientQueries):
         for arm, h in self._held.items():
             g_pos, g_orn = self.gripper_pose(arm)
             pos, orn = p.multiplyTransforms(g_pos, g_orn, *h.grip_to_object)
+            if self._saves:
+                self._changing(("object", h.object_id), lambda: self.object_pose(h.object_id))
             p.resetBasePositionAndOrientation(h.body, pos, orn, physicsClientId=c)
 
     @contextlib.contextmanager
     def saved(self) -> Iterator[None]:
-        """Restore joints, object poses and attachments after a what-if probe (like a WorldSaver)."""
-        arms = {arm: self.arm_config(arm) for arm in Arm}
-        fingers = {arm: tuple(s[0] for s in self.p.getJointStates(self.robot, list(self.ix.finger_joints(arm)),
-                                                                 physicsClientId=self.client)) for arm in Arm}
-        poses = {oid: self.object_pose(oid) for oid in self.bodies.objects}
+        """Restore joints, object poses and attachments after a what-if probe (like a WorldSaver).
+
+        Only what the probe changed is restored: each value is recorded as the probe first changes it.
+        """
+        record: dict[object, object] = {}
         held = dict(self._held)
+        self._saves.append(record)
         try:
             yield
         finally:
+            self._saves.pop()  # blocks nest, so this one is the innermost
             for arm in Arm:
                 if arm in self._held and self._held[arm] is not held.get(arm):
                     self.detach(arm)
@@ -170,11 +193,19 @@ class PlanningWorld(ClientQueries):
                 if self._held.get(arm) is not h:
                     self.attach(arm, h.object_id)
                     self._held[arm] = h  # keep the original transform exactly
-            for arm, q in arms.items():
-                self.set_arm(arm, q)
-                self.set_fingers(arm, fingers[arm])
-            for oid, pose in poses.items():
-                self.set_object_pose(oid, pose)
+            # Written directly, not through the setters: an enclosing block either recorded the
+            # value already or, not having seen it change, holds it as it is restored to here.
+            p, c = self.p, self.client
+            for (kind, which), value in record.items():
+                if kind == "arm":
+                    p.resetJointStatesMultiDof(self.robot, self._arm_joints[which], [[float(v)] for v in value],
+                                               physicsClientId=c)
+                elif kind == "fingers":
+                    p.resetJointStatesMultiDof(self.robot, list(self.ix.finger_joints(which)),
+                                               [[float(v)] for v in value], physicsClientId=c)
+                elif which in self.bodies.objects:
+                    p.resetBasePositionAndOrientation(self.bodies.objects[which], value[0], value[1],
+                                                      physicsClientId=c)
 
     @contextlib.contextmanager
     def touching_allowed(self, arm: Arm, object_id: str) -> Iterator[None]:
