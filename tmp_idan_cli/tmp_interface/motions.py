@@ -14,6 +14,7 @@ from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, MotionAttempt, Task
 from tmp_idan_cli.tmp_interface.faults import FaultInjector
+from tmp_idan_cli.tmp_interface.grasp_memory import GraspFailureMemory
 from tmp_idan_cli.world.ik import solve_ik
 from tmp_idan_cli.world.planning_world import PlanningWorld
 from tmp_idan_cli.world.simulation import Simulation
@@ -54,6 +55,7 @@ class MotionToolkit:
         self.failed: dict[tuple[Arm, str], int] = {}  # how often each query failed so far
         # Where each object stood when last picked (x, y, surface z): a failed place puts it back.
         self.picked_from: dict[str, tuple[float, float, float]] = {}
+        self.grasp_failures = GraspFailureMemory(kb)  # picks with no collision-free grasp, and why
 
     # ----- perception -> model --------------------------------------------------------------------
     def refresh(self) -> None:

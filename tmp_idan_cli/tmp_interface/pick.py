@@ -44,26 +44,35 @@ def preshaped(tk: MotionToolkit, arm: Arm, grasp: Grasp) -> Iterator[None]:
 
 
 def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozenset[int] = frozenset(),
-                check: bool = True) -> list[GraspPlan]:
+                check: bool = True, obstacles: set[str] | None = None) -> list[GraspPlan]:
     """Grasps whose pre-grasp and grasp have IK (collision-free when ``check``), nearest the arm first.
 
     A pre-grasp without IK or in collision is tried closer in (``SHORT_BACKOFFS``) before the grasp is dropped.
+    Given ``obstacles``, every object a failed check ran into is added to it.
     """
     o = tk.kb.obj(object_id)
     start = tk.kb.arm_joints(arm)
     plans = []
+
+    def clear(q: Config) -> bool:
+        if not check or tk.valid(arm, q, ignored):
+            return True
+        if obstacles is not None:
+            with tk.world.saved():
+                obstacles.update(tk.world.colliding_objects(arm, q))
+        return False
+
     for g in grasp_candidates(o.spec, o.position, o.yaw, arm, GraspAccess.of(tk.sim.scene)):
         q_grasp = tk.ik(arm, g.pose, start)
         if q_grasp is None:
             continue
         with preshaped(tk, arm, g):
-            if check:
-                with tk.world.touching_allowed(arm, object_id):
-                    if not tk.valid(arm, q_grasp, ignored):
-                        continue
+            with tk.world.touching_allowed(arm, object_id):
+                if not clear(q_grasp):
+                    continue
             for grasp in (g, *(g.backed_off(d) for d in SHORT_BACKOFFS)):
                 q_pre = tk.ik(arm, grasp.pre_pose, q_grasp)
-                if q_pre is not None and (not check or tk.valid(arm, q_pre, ignored)):
+                if q_pre is not None and clear(q_pre):
                     plans.append(GraspPlan(grasp, q_grasp, q_pre))
                     break
     return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", joint_distance(start, gp.q_pre)))
@@ -102,8 +111,13 @@ def pick(tk: MotionToolkit, task: Task) -> Acknowledgement:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {arm.value} arm already holds {tk.kb.held_by(arm)}")
     if tk.kb.location(oid) in (Location.HELD, Location.FALLEN):
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} is {tk.kb.location(oid).value}")
-    plans = grasp_plans(tk, oid, arm)
+    # Unchanged since the last pick found no collision-free grasp: none again (grasp_memory.py).
+    if tk.grasp_failures.blocked(oid, arm):
+        return acknowledge(AckStatus.NO_IK, task, ep, f"no collision-free grasp of {oid} for the {arm.value} arm")
+    obstacles: set[str] = set()
+    plans = grasp_plans(tk, oid, arm, obstacles=obstacles)
     if not plans:
+        tk.grasp_failures.remember(oid, arm, obstacles)
         return acknowledge(AckStatus.NO_IK, task, ep, f"no collision-free grasp of {oid} for the {arm.value} arm")
     start = tk.kb.arm_joints(arm)
     tried = 0
