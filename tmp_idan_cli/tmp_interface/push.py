@@ -105,8 +105,11 @@ def push_directions(fp: Footprint, obj_xy: tuple[float, float], target_xy: tuple
     swept along the push, comes closer than ``CLEARANCE`` to another object's outline it was not
     already closer to.  Where the hand itself fits is left to the planning copy.
     """
-    occ = list(others)
     ox, oy = obj_xy
+    # Outlines whose circumscribed circles stay farther apart than CLEARANCE over the whole push
+    # cannot stop it: only the near ones are swept against (at 64 objects, a tenth of them).
+    reach = PUSH_DISTANCE + fp.radius + CLEARANCE
+    occ = [(other, at) for other, at in others if math.dist(obj_xy, at) - other.radius <= reach]
     steps = max(2, math.ceil(PUSH_DISTANCE / SWEEP_STEP))
     scored = []
     for k in range(HEADINGS):
