@@ -1,4 +1,4 @@
-"""TMP interface: the run's memory of picks that found no collision-free grasp, and what was in the way.
+"""TMP interface: the run's memory of picks (and pushes) that found no collision-free way, and what was in the way.
 
 On a dense table with side grasps most objects have no grasp at all, and Algorithm 1 asks for each
 of them again in every graph: at 64 objects more than a hundred such picks a graph, each ~25 IK
@@ -8,7 +8,9 @@ the checked configurations ran into; an object that was not in the way can only 
 by moving, which makes the answer "none" no less true.  So the answer is remembered with that
 situation and the obstacles' poses, and the pick asks the planning world again only once one of
 them has changed (by more than the tolerances below).  Nothing is remembered while a hand holds
-something: the carried object's transform is part of every check then.
+something: the carried object's transform is part of every check then.  A push's "no clear push"
+is remembered alike, its obstacles also the neighbours that ruled out directions and the target
+(the directions lead away from it).
 """
 
 from __future__ import annotations
@@ -62,11 +64,11 @@ class _NoGrasp:
 
 
 class GraspFailureMemory:
-    """``blocked(object, arm)``: no collision-free grasp was found, and nothing that decided it changed."""
+    """``blocked(object, arm, skill)``: the skill found no collision-free way, and nothing that decided it changed."""
 
     def __init__(self, kb: KnowledgeBase):
         self.kb = kb
-        self._none: dict[tuple[str, Arm], _NoGrasp] = {}
+        self._none: dict[tuple[str, str, Arm], _NoGrasp] = {}
         self.reused = 0  # answers given from memory, for the record
 
     def _situation(self, object_id: str) -> _Situation | None:
@@ -79,8 +81,8 @@ class GraspFailureMemory:
     def _state(self, object_id: str) -> _ObjectState | None:
         return _ObjectState.of(self.kb.obj(object_id)) if self.kb.knows(object_id) else None
 
-    def blocked(self, object_id: str, arm: Arm) -> bool:
-        entry = self._none.get((object_id, arm))
+    def blocked(self, object_id: str, arm: Arm, skill: str) -> bool:
+        entry = self._none.get((skill, object_id, arm))
         if entry is None:
             return False
         now = self._situation(object_id)
@@ -93,16 +95,13 @@ class GraspFailureMemory:
         self.reused += 1
         return True
 
-    def remember(self, object_id: str, arm: Arm, obstacles: Iterable[str]) -> None:
-        """The pick found no collision-free grasp; ``obstacles``: every object a failed check ran into."""
+    def remember(self, object_id: str, arm: Arm, skill: str, obstacles: Iterable[str]) -> None:
+        """The skill found no collision-free way; ``obstacles``: every object a failed check ran into."""
         situation = self._situation(object_id)
         if situation is None:
-            self._none.pop((object_id, arm), None)
+            self._none.pop((skill, object_id, arm), None)
             return
-        self._none[(object_id, arm)] = _NoGrasp(situation, tuple((o, self._state(o)) for o in sorted(set(obstacles))))
-
-    def forget(self, object_id: str, arm: Arm) -> None:
-        self._none.pop((object_id, arm), None)
+        self._none[(skill, object_id, arm)] = _NoGrasp(situation, tuple((o, self._state(o)) for o in sorted(set(obstacles))))
 
 
 def _wrap(a: float) -> float:

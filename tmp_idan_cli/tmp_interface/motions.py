@@ -86,16 +86,39 @@ class MotionToolkit:
         return path
 
     def line(self, arm: Arm, start_q: Sequence[float], start: Pose, end: Pose,
-             ignored: frozenset[int] = frozenset()) -> list[Config] | None:
-        """Joint waypoints moving the gripper straight from ``start`` to ``end``, checked densely."""
+             ignored: frozenset[int] = frozenset(), obstacles: set[str] | None = None) -> list[Config] | None:
+        """Joint waypoints moving the gripper straight from ``start`` to ``end``, checked densely.
+
+        Given ``obstacles``, the objects the first colliding configuration runs into are added to it.
+        """
         path = self.waypoints(arm, start_q, start, end)
         if path is None:
             return None
         space = self.world.space(arm)
         step = resolution_of(space)
+        invalid: list[Sequence[float]] = []
+
+        def valid(q: Sequence[float]) -> bool:
+            if self.world.is_valid(arm, q, ignored):
+                return True
+            invalid.append(q)
+            return False
+
         with self.world.saved():
-            ok = first_invalid(lambda q: self.world.is_valid(arm, q, ignored), path, step) is None
+            ok = first_invalid(valid, path, step) is None
+            if not ok and obstacles is not None:
+                obstacles.update(self.world.colliding_objects(arm, invalid[-1]))
         return path if ok else None
+
+    def clear(self, arm: Arm, q: Sequence[float], ignored: frozenset[int] = frozenset(),
+              obstacles: set[str] | None = None) -> bool:
+        """``valid``, and given ``obstacles``, the objects a colliding ``q`` runs into are added to it."""
+        if self.valid(arm, q, ignored):
+            return True
+        if obstacles is not None:
+            with self.world.saved():
+                obstacles.update(self.world.colliding_objects(arm, q))
+        return False
 
     # ----- planning -------------------------------------------------------------------------------
     def next_seed(self) -> int:

@@ -55,12 +55,7 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
     plans = []
 
     def clear(q: Config) -> bool:
-        if not check or tk.valid(arm, q, ignored):
-            return True
-        if obstacles is not None:
-            with tk.world.saved():
-                obstacles.update(tk.world.colliding_objects(arm, q))
-        return False
+        return not check or tk.clear(arm, q, ignored, obstacles)
 
     for g in grasp_candidates(o.spec, o.position, o.yaw, arm, GraspAccess.of(tk.sim.scene)):
         q_grasp = tk.ik(arm, g.pose, start)
@@ -112,12 +107,12 @@ def pick(tk: MotionToolkit, task: Task) -> Acknowledgement:
     if tk.kb.location(oid) in (Location.HELD, Location.FALLEN):
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} is {tk.kb.location(oid).value}")
     # Unchanged since the last pick found no collision-free grasp: none again (grasp_memory.py).
-    if tk.grasp_failures.blocked(oid, arm):
+    if tk.grasp_failures.blocked(oid, arm, "pick"):
         return acknowledge(AckStatus.NO_IK, task, ep, f"no collision-free grasp of {oid} for the {arm.value} arm")
     obstacles: set[str] = set()
     plans = grasp_plans(tk, oid, arm, obstacles=obstacles)
     if not plans:
-        tk.grasp_failures.remember(oid, arm, obstacles)
+        tk.grasp_failures.remember(oid, arm, "pick", obstacles)
         return acknowledge(AckStatus.NO_IK, task, ep, f"no collision-free grasp of {oid} for the {arm.value} arm")
     start = tk.kb.arm_joints(arm)
     tried = 0

@@ -106,10 +106,7 @@ def push_directions(fp: Footprint, obj_xy: tuple[float, float], target_xy: tuple
     already closer to.  Where the hand itself fits is left to the planning copy.
     """
     ox, oy = obj_xy
-    # Outlines whose circumscribed circles stay farther apart than CLEARANCE over the whole push
-    # cannot stop it: only the near ones are swept against (at 64 objects, a tenth of them).
-    reach = PUSH_DISTANCE + fp.radius + CLEARANCE
-    occ = [(other, at) for other, at in others if math.dist(obj_xy, at) - other.radius <= reach]
+    occ = [(other, at) for other, at in others if within_push_reach(fp, obj_xy, other, at)]
     steps = max(2, math.ceil(PUSH_DISTANCE / SWEEP_STEP))
     scored = []
     for k in range(HEADINGS):
@@ -124,6 +121,15 @@ def push_directions(fp: Footprint, obj_xy: tuple[float, float], target_xy: tuple
         scored.append((_away_score(dest, target_xy) - _away_score(obj_xy, target_xy), k, d))
     scored.sort(key=lambda s: (-round(s[0], 6), s[1]))
     return [d for score, _, d in scored if score > 0 or target_xy is None]
+
+
+def within_push_reach(fp: Footprint, obj_xy: tuple[float, float], other: Footprint, at: tuple[float, float]) -> bool:
+    """Whether ``other`` could come within CLEARANCE of the outline pushed from ``obj_xy``.
+
+    Outlines whose circumscribed circles stay farther apart over the whole push cannot stop it:
+    only the near ones are swept against (at 64 objects, a tenth of them).
+    """
+    return math.dist(obj_xy, at) - other.radius <= PUSH_DISTANCE + fp.radius + CLEARANCE
 
 
 def _clear_sweep(fp: Footprint, start: tuple[float, float], d: tuple[float, float], steps: int,
@@ -163,13 +169,19 @@ def _pusher_pose(xy: tuple[float, float], z: float, direction: tuple[float, floa
     return (xy[0], xy[1], z), quat_from_axes(fx, fy, fz)
 
 
-def _push_plans(tk: MotionToolkit, arm: Arm, oid: str) -> list[PushPlan]:
+def _push_plans(tk: MotionToolkit, arm: Arm, oid: str, obstacles: set[str]) -> list[PushPlan]:
+    """The push's plans, best direction first; ``obstacles`` gets what decided there are none:
+    the target, the neighbours that could rule out directions and the objects the checks ran into."""
     scene = tk.sim.scene
     o = tk.kb.obj(oid)
     fp = footprint_of(o.spec, o.yaw)
-    others = [(footprint_of(s.spec, s.yaw), (s.position[0], s.position[1])) for s in tk.kb.observation.objects.values()
-              if s.id != oid and s.location is Location.TABLE]
+    obj_xy = (o.position[0], o.position[1])
+    on_table = [s for s in tk.kb.observation.objects.values() if s.id != oid and s.location is Location.TABLE]
+    others = [(footprint_of(s.spec, s.yaw), (s.position[0], s.position[1])) for s in on_table]
+    obstacles.update(s.id for s, (other, at) in zip(on_table, others) if within_push_reach(fp, obj_xy, other, at))
     target_xy = None  # the target unseen yet (camera) or off the table: any way onto free table
+    if tk.kb.knows(scene.target):
+        obstacles.add(scene.target)
     if oid != scene.target and tk.kb.knows(scene.target):
         target = tk.kb.obj(scene.target)
         if target.location is Location.TABLE:
@@ -189,13 +201,13 @@ def _push_plans(tk: MotionToolkit, arm: Arm, oid: str) -> list[PushPlan]:
         low = _pusher_pose(start_xy, z_push, d, arm)
         end = _pusher_pose(end_xy, z_push, d, arm)
         q_hover = tk.ik(arm, hover, start_q)
-        if q_hover is None or not tk.valid(arm, q_hover):
+        if q_hover is None or not tk.clear(arm, q_hover, obstacles=obstacles):
             continue
-        descend = tk.line(arm, q_hover, hover, low)
+        descend = tk.line(arm, q_hover, hover, low, obstacles=obstacles)
         if descend is None:
             continue
         with tk.world.touching_allowed(arm, oid):
-            stroke = tk.line(arm, descend[-1], low, end)
+            stroke = tk.line(arm, descend[-1], low, end, obstacles=obstacles)
         if stroke is None:
             continue
         plans.append(PushPlan(d, q_hover, descend, stroke))
@@ -212,10 +224,14 @@ def push(tk: MotionToolkit, task: Task) -> Acknowledgement:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {arm.value} arm already holds {tk.kb.held_by(arm)}")
     if tk.kb.location(oid) is not Location.TABLE:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} is {tk.kb.location(oid).value}, not on the table")
+    # Unchanged since the last push of it found no clear way: none again (grasp_memory.py).
+    if tk.grasp_failures.blocked(oid, arm, "push"):
+        return acknowledge(AckStatus.NO_IK, task, ep, f"no clear push of {oid} for the {arm.value} arm")
     path, chosen = None, None
+    obstacles: set[str] = set()
     with tk.world.saved():
         tk.world.set_fingers(arm, CLOSED_FINGERS)  # the closed hand is what sweeps the table
-        plans = _push_plans(tk, arm, oid)
+        plans = _push_plans(tk, arm, oid, obstacles)
         start = tk.kb.arm_joints(arm)
         for pp in plans:
             path = tk.plan(ep, arm, start, pp.q_hover, f"above the push of {oid}")
@@ -223,6 +239,7 @@ def push(tk: MotionToolkit, task: Task) -> Acknowledgement:
                 chosen = pp
                 break
     if not plans:
+        tk.grasp_failures.remember(oid, arm, "push", obstacles)
         return acknowledge(AckStatus.NO_IK, task, ep, f"no clear push of {oid} for the {arm.value} arm")
     if chosen is None:
         return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path to a push of {oid}")
