@@ -15,6 +15,7 @@ from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import Limits
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, MotionAttempt, Task
 from tmp_idan_cli.tmp_interface.faults import FaultInjector
+from tmp_idan_cli.tmp_interface.grasp_memory import GraspFailureMemory
 from tmp_idan_cli.world.ik import solve_ik
 from tmp_idan_cli.world.planning_world import PlanningWorld
 from tmp_idan_cli.world.simulation import Simulation
@@ -58,6 +59,7 @@ class MotionToolkit:
         self.failed: dict[tuple[Arm, str], int] = {}  # how often each query failed so far
         # Where each object stood when last picked (x, y, surface z): a failed place puts it back.
         self.picked_from: dict[str, tuple[float, float, float]] = {}
+        self.grasp_failures = GraspFailureMemory(kb)  # picks with no collision-free grasp, and why
 
     # ----- perception -> model --------------------------------------------------------------------
     def refresh(self) -> None:
@@ -88,16 +90,39 @@ class MotionToolkit:
         return path
 
     def line(self, arm: Arm, start_q: Sequence[float], start: Pose, end: Pose,
-             ignored: frozenset[int] = frozenset()) -> list[Config] | None:
-        """Joint waypoints moving the gripper straight from ``start`` to ``end``, checked densely."""
+             ignored: frozenset[int] = frozenset(), obstacles: set[str] | None = None) -> list[Config] | None:
+        """Joint waypoints moving the gripper straight from ``start`` to ``end``, checked densely.
+
+        Given ``obstacles``, the objects the first colliding configuration runs into are added to it.
+        """
         path = self.waypoints(arm, start_q, start, end)
         if path is None:
             return None
         space = self.world.space(arm)
         step = resolution_of(space)
+        invalid: list[Sequence[float]] = []
+
+        def valid(q: Sequence[float]) -> bool:
+            if self.world.is_valid(arm, q, ignored):
+                return True
+            invalid.append(q)
+            return False
+
         with self.world.saved():
-            ok = first_invalid(lambda q: self.world.is_valid(arm, q, ignored), path, step) is None
+            ok = first_invalid(valid, path, step) is None
+            if not ok and obstacles is not None:
+                obstacles.update(self.world.colliding_objects(arm, invalid[-1]))
         return path if ok else None
+
+    def clear(self, arm: Arm, q: Sequence[float], ignored: frozenset[int] = frozenset(),
+              obstacles: set[str] | None = None) -> bool:
+        """``valid``, and given ``obstacles``, the objects a colliding ``q`` runs into are added to it."""
+        if self.valid(arm, q, ignored):
+            return True
+        if obstacles is not None:
+            with self.world.saved():
+                obstacles.update(self.world.colliding_objects(arm, q))
+        return False
 
     # ----- planning -------------------------------------------------------------------------------
     def next_seed(self) -> int:
