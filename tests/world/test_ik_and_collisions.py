@@ -83,6 +83,23 @@ def test_saved_restores_joints_and_poses(world) -> None:  # type: ignore[no-unty
     assert world.object_pose("g1") == pose0
 
 
+def test_nested_probes_restore_what_each_one_moved(world) -> None:  # type: ignore[no-untyped-def]
+    # saved() restores only the objects moved inside it: an inner probe's move, undone by the inner
+    # probe, must not be mistaken by the outer one for where the object stood.
+    pose0, red0 = world.object_pose("g1"), world.object_pose("red")
+    away = ((0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0))
+    with world.saved():
+        with world.saved():
+            world.set_object_pose("g1", away)
+        assert world.object_pose("g1") == pose0
+        world.set_object_pose("red", away)
+        with world.saved():
+            world.set_object_pose("red", ((0.0, 0.5, 1.0), (0.0, 0.0, 0.0, 1.0)))
+        assert world.object_pose("red")[0] == away[0]
+    assert world.object_pose("g1") == pose0
+    assert world.object_pose("red") == red0
+
+
 def test_arm_space_implements_the_motion_protocol(world) -> None:  # type: ignore[no-untyped-def]
     from tmp_idan_cli.motion.protocol import ConfigurationSpace, dimension
 

@@ -49,6 +49,10 @@ class PlanningWorld(ClientQueries):
         self.bodies: SceneBodies = build_scene(p, self.client, scene, dynamic_objects=False, visuals=False)
         self._object_of_body = {b: oid for oid, b in self.bodies.objects.items()}
         self._held: dict[Arm, _Held] = {}
+        # Inside saved(): each object's pose before its first move there, restored on exit.  Reading
+        # and resetting all 64 objects' poses in every probe (each IK solve is one) cost a third of
+        # a blocker decision; a probe moves at most the carried object.
+        self._moved: list[dict[str, Pose]] = []
         self._arm_joints = {arm: list(self.ix.arm_joints(arm)) for arm in Arm}
         for arm in Arm:
             self.set_arm(arm, bm.home(arm))
@@ -97,12 +101,20 @@ class PlanningWorld(ClientQueries):
         self.set_fingers(arm, (self.ix.upper[a], self.ix.lower[b]))
 
     def set_object_pose(self, object_id: str, pose: Pose) -> None:
+        self._remember(object_id)
         self.p.resetBasePositionAndOrientation(self.bodies.objects[object_id], pose[0], pose[1],
                                                physicsClientId=self.client)
+
+    def _remember(self, object_id: str) -> None:
+        """Note the object's pose before it moves inside a probe, once per probe level."""
+        if self._moved and object_id not in self._moved[-1] and object_id in self.bodies.objects:
+            self._moved[-1][object_id] = self.object_pose(object_id)
 
     def sync_objects(self, poses: dict[str, Pose], specs: Iterable[ObjectSpec] = ()) -> None:
         """Put every known object at its perceived pose; objects not listed are parked far away."""
         held = {h.object_id for h in self._held.values()}
+        for oid in self.bodies.objects:
+            self._remember(oid)
         for spec in specs:
             known = self.specs.get(spec.id)
             resized = known is not None and _dimensions(known) != _dimensions(spec) and spec.id not in held
@@ -148,6 +160,7 @@ class PlanningWorld(ClientQueries):
     def _carry(self) -> None:
         p, c = self.p, self.client
         for arm, h in self._held.items():
+            self._remember(h.object_id)
             g_pos, g_orn = self.gripper_pose(arm)
             pos, orn = p.multiplyTransforms(g_pos, g_orn, *h.grip_to_object)
             p.resetBasePositionAndOrientation(h.body, pos, orn, physicsClientId=c)
@@ -158,11 +171,12 @@ class PlanningWorld(ClientQueries):
         arms = {arm: self.arm_config(arm) for arm in Arm}
         fingers = {arm: tuple(s[0] for s in self.p.getJointStates(self.robot, list(self.ix.finger_joints(arm)),
                                                                  physicsClientId=self.client)) for arm in Arm}
-        poses = {oid: self.object_pose(oid) for oid in self.bodies.objects}
         held = dict(self._held)
+        self._moved.append({})
         try:
             yield
         finally:
+            poses = self._moved.pop()
             for arm in Arm:
                 if arm in self._held and self._held[arm] is not held.get(arm):
                     self.detach(arm)
@@ -173,8 +187,10 @@ class PlanningWorld(ClientQueries):
             for arm, q in arms.items():
                 self.set_arm(arm, q)
                 self.set_fingers(arm, fingers[arm])
-            for oid, pose in poses.items():
-                self.set_object_pose(oid, pose)
+            for oid, pose in poses.items():  # back where the enclosing probe (if any) found them
+                if oid in self.bodies.objects:
+                    self.p.resetBasePositionAndOrientation(self.bodies.objects[oid], pose[0], pose[1],
+                                                           physicsClientId=self.client)
 
     @contextlib.contextmanager
     def touching_allowed(self, arm: Arm, object_id: str) -> Iterator[None]:
