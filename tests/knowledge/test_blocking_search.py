@@ -9,6 +9,7 @@ import random
 
 import pytest
 
+from tmp_idan_cli.knowledge import blocking
 from tmp_idan_cli.knowledge.blocking import (
     BlockingRelation,
     complete,
@@ -124,3 +125,49 @@ def test_the_exhaustive_reference_is_for_small_scenes_only() -> None:
     blockers_of, _ = _source(big)
     with pytest.raises(ValueError, match="at most 13 objects"):
         exhaustive_minimum(complete("t", blockers_of, big))
+
+
+# t needs a, b and c gone; b and c are costly to ask about (many grasps with IK), a is cheap and
+# every grasp of a passes through d, which stands behind t (its grasps all pass through t).
+TRAPPED = {
+    "t": [{"a", "b", "c"}],
+    "a": [{"d"}, {"d", "e"}],
+    "b": [set()],
+    "c": [{"e"}],
+    "d": [{"t"}],
+    "e": [set()],
+}
+COSTS = {"t": 10.0, "a": 1.0, "b": 50.0, "c": 50.0, "d": 1.0, "e": 1.0}
+
+
+def test_a_trap_proves_picks_cannot_free_the_target_without_asking_the_costly() -> None:
+    blockers_of, asked = _source(TRAPPED)
+    assert fewest_removal("t", blockers_of, TRAPPED, cost_of=COSTS.__getitem__) == ["a", "b", "c"]  # pushes then
+    assert sorted(set(asked)) == ["a", "d", "t"]
+    blockers_of, asked = _source(TRAPPED)
+    fewest_removal("t", blockers_of, TRAPPED)  # without costs, names decide: b is asked before the trap closes
+    assert "b" in asked
+
+
+def test_a_blocking_cycle_is_a_trap() -> None:
+    rel = {"t": [{"a"}], "a": [{"b"}], "b": [{"a"}, {"t"}]}
+    blockers_of, _ = _source(rel)
+    assert blocking._picks_cannot_free("t", lambda o: blocking._useful(o, "t", blockers_of(o), frozenset(rel)), None)
+    freeable = {**rel, "b": [{"a"}, set()]}
+    blockers_of, _ = _source(freeable)
+    assert not blocking._picks_cannot_free("t", lambda o: blocking._useful(o, "t", blockers_of(o), frozenset(rel)), None)
+
+
+@pytest.mark.parametrize("seed", range(200))
+def test_the_proof_never_changes_the_answer(seed: int) -> None:
+    # The same search without the proof first: picks, then the pushes' fallback.
+    rng = random.Random(1000 + seed)
+    rel = _random_relation(rng, rng.randint(3, 25))
+    costs = {o: rng.choice((1.0, 5.0, 50.0)) for o in rel}
+    blockers_of, _ = _source(rel)
+    table = frozenset(rel)
+    useful = lambda o: blocking._useful(o, "t", blockers_of(o), table)  # noqa: E731
+    plain = blocking._fewest("t", useful, blocking.MAX_SEARCH_NODES, pushes=False)
+    if plain is None:
+        plain = blocking._fewest("t", useful, blocking.MAX_SEARCH_NODES, pushes=True)
+    assert fewest_removal("t", blockers_of, table, cost_of=costs.__getitem__) == plain

@@ -27,6 +27,8 @@ from typing import Callable, Iterable, Mapping, Sequence
 
 # Object id → one set per grasp with IK: the objects in the way of that grasp's approach and lift.
 GraspBlockers = Callable[[str], Sequence[frozenset[str]]]
+# Object id → what asking ``GraspBlockers`` about it would cost (any unit; 0 once cached).
+QueryCost = Callable[[str], float]
 
 MAX_SEARCH_NODES = 20_000  # branches one search may open before it settles for its best so far
 MAX_EXHAUSTIVE_OBJECTS = 12  # 2^12 subsets: the reference is meant for small scenes only
@@ -86,16 +88,30 @@ def complete(target: str, blockers_of: GraspBlockers, on_table: Iterable[str]) -
 
 
 def fewest_removal(target: str, blockers_of: GraspBlockers, on_table: Iterable[str],
-                   max_nodes: int = MAX_SEARCH_NODES) -> list[str] | None:
+                   max_nodes: int = MAX_SEARCH_NODES, cost_of: QueryCost | None = None) -> list[str] | None:
     """The shortest removal sequence by picks (``_fewest``).  If none exists (the blockers of the
     target block each other in a cycle, or need the target gone), every object is taken to be
     pushable aside with nothing in its way (pushes are the domain's other way, on a packed table the
-    only one for some objects): the answer is then the target's least obstructed grasp's blockers."""
-    by_picks = _fewest(target, blockers_of, on_table, max_nodes, pushes=False)
-    return by_picks if by_picks is not None else _fewest(target, blockers_of, on_table, max_nodes, pushes=True)
+    only one for some objects): the answer is then the target's least obstructed grasp's blockers.
+
+    Whether picks can free the target at all is settled first where a short proof exists
+    (``_picks_cannot_free``, cheapest objects asked first, ``cost_of``: what asking the geometry
+    about an object costs, 0 once cached): on a packed table with side grasps that is the common
+    case, and the search for the shortest sequence would otherwise ask about every object near the
+    target to find that nothing works."""
+    known: dict[str, tuple[frozenset[str], ...]] = {}
+    table = frozenset(on_table)
+
+    def grasps(o: str) -> tuple[frozenset[str], ...]:
+        if o not in known:
+            known[o] = _useful(o, target, blockers_of(o), table)
+        return known[o]
+
+    by_picks = None if _picks_cannot_free(target, grasps, cost_of) else _fewest(target, grasps, max_nodes, pushes=False)
+    return by_picks if by_picks is not None else _fewest(target, grasps, max_nodes, pushes=True)
 
 
-def _fewest(target: str, blockers_of: GraspBlockers, on_table: Iterable[str], max_nodes: int,
+def _fewest(target: str, useful_grasps: Callable[[str], tuple[frozenset[str], ...]], max_nodes: int,
             pushes: bool) -> list[str] | None:
     """The objects to remove, in a feasible order, on a shortest sequence that frees the target.
 
@@ -105,15 +121,15 @@ def _fewest(target: str, blockers_of: GraspBlockers, on_table: Iterable[str], ma
     Grasps adding the fewest new objects are tried first, so the first answer is the greedy one,
     and branches no smaller than the best so far are cut.  Only objects on a tried branch are asked
     about.  Past ``max_nodes`` the best found so far is returned (then maybe above the minimum).
+    A branch through an object known to have no grasp left is cut before it is entered (it holds
+    no answer, so no answer changes).
     """
-    table = frozenset(on_table)
     known: dict[str, tuple[frozenset[str], ...]] = {}
 
     def grasps(o: str) -> tuple[frozenset[str], ...]:
         if o not in known:
-            known[o] = _useful(o, target, blockers_of(o), table)
-            if pushes and o != target:
-                known[o] = (frozenset(),)
+            # Pushed aside with nothing in the way: the geometry need not be asked.
+            known[o] = (frozenset(),) if pushes and o != target else useful_grasps(o)
         return known[o]
 
     best: list[str] | None = None
@@ -138,10 +154,78 @@ def _fewest(target: str, blockers_of: GraspBlockers, on_table: Iterable[str], ma
             bigger = chosen | s
             if best is not None and len(bigger) >= len(best):
                 continue
+            if any(o in known and not known[o] for o in s):
+                continue
             search(bigger, rest + tuple(sorted(s - chosen)))
 
     search(frozenset(), (target,))
     return best
+
+
+MAX_PROOF_QUERIES = 64  # objects the proof below may ask about before it gives up (the search decides then)
+
+
+def _picks_cannot_free(target: str, useful_grasps: Callable[[str], tuple[frozenset[str], ...]],
+                       cost_of: QueryCost | None) -> bool:
+    """True only with a proof that no sequence of picks frees the target.
+
+    The proof is a *trap*: a set of objects each of whose grasps passes through a member of the set
+    (an object without any grasp left is one on its own).  None of them can ever go first, so none
+    can go at all; a target in a trap cannot be freed.  The objects asked about grow one at a time,
+    the cheapest to ask first among those in the way of an object not yet known to be pickable, and
+    the largest trap among them is worked out after each; the proof stops as soon as the target is
+    in one, or is known pickable (some grasp's blockers all pickable), or after
+    ``MAX_PROOF_QUERIES``.  With every object in the target's way asked, one of the two holds.
+    """
+    grasps: dict[str, tuple[frozenset[str], ...]] = {}
+    pickable: set[str] = set()
+    order = 0
+    first_seen: dict[str, int] = {target: 0}
+
+    def cost(o: str) -> tuple[float, int, str]:
+        return (cost_of(o) if cost_of is not None else 0.0, first_seen[o], o)
+
+    while len(grasps) < MAX_PROOF_QUERIES:
+        waiting = [o for o in first_seen if o not in grasps]
+        if not waiting:
+            break
+        o = min(waiting, key=cost)
+        grasps[o] = useful_grasps(o)
+        _grow_pickable(grasps, pickable)
+        if target in pickable:
+            return False
+        if target in _largest_trap(grasps):
+            return True
+        for x in sorted(o for o, sets in grasps.items() if o not in pickable for s in sets for o in s):
+            if x not in first_seen:
+                order += 1
+                first_seen[x] = order
+    return False
+
+
+def _grow_pickable(grasps: Mapping[str, tuple[frozenset[str], ...]], pickable: set[str]) -> None:
+    """Add every asked object with a grasp whose blockers are all pickable, until nothing changes."""
+    changed = True
+    while changed:
+        changed = False
+        for o, sets in grasps.items():
+            if o not in pickable and any(s <= pickable for s in sets):
+                pickable.add(o)
+                changed = True
+
+
+def _largest_trap(grasps: Mapping[str, tuple[frozenset[str], ...]]) -> set[str]:
+    """The asked objects each of whose grasps passes through another of them (objects not asked
+    might be pickable, so they trap nothing): start from all, drop the escapes until none is left."""
+    trap = set(grasps)
+    changed = True
+    while changed:
+        changed = False
+        for o in sorted(trap):
+            if any(trap.isdisjoint(s) for s in grasps[o]):
+                trap.discard(o)
+                changed = True
+    return trap
 
 
 def _useful(o: str, target: str, sets: Sequence[frozenset[str]], table: frozenset[str]) -> tuple[frozenset[str], ...]:

@@ -17,6 +17,7 @@ from tmp_idan_cli.motion.path_check import densify
 from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
 from tmp_idan_cli.tmp_interface.pick import grasp_plans
 from tmp_idan_cli.tmp_interface.motions import Config, MotionToolkit
 
@@ -65,6 +66,18 @@ class GraspBlockerCache:
         if key not in self._sets:
             self._sets[key] = tuple(self._in_the_way(object_id, m) for m in self.motions(object_id))
         return self._sets[key]
+
+    def query_cost(self, object_id: str) -> float:
+        """What ``blockers_of`` would cost now, roughly in IK solves: 0 if cached, else about one
+        collision sweep per known motion, or the IK of every grasp candidate (and its lines)."""
+        if (object_id, self._configuration) in self._sets:
+            return 0.0
+        o = self.tk.kb.obj(object_id)
+        motions = self._motions.get((object_id, _rounded(o.position, o.yaw)))
+        if motions is not None:
+            return 0.5 * len(motions)
+        access = GraspAccess.of(self.tk.sim.scene)
+        return float(sum(len(grasp_candidates(o.spec, o.position, o.yaw, arm, access)) for arm in Arm)) * 5
 
     # ----- geometry ------------------------------------------------------------------------------
     def motions(self, object_id: str) -> tuple[GraspMotion, ...]:

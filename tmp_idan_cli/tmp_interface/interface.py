@@ -120,7 +120,8 @@ class TmpInterface:
         started = time.perf_counter()
         target = self.scene.target
         on_table = self.grasp_blockers.begin()
-        order = fewest_removal(target, self.grasp_blockers.blockers_of, on_table) if target in on_table else None
+        cache = self.grasp_blockers
+        order = fewest_removal(target, cache.blockers_of, on_table, cost_of=cache.query_cost) if target in on_table else None
         self.decisions_s.append(time.perf_counter() - started)
         return [] if order is None else [*order, target]
 
