@@ -48,6 +48,9 @@ def test_the_exhaustive_minimum_and_fewest_agree(boxed_in) -> None:  # type: ign
     order = boxed_in.fewest_order()
     assert order[-1] == "red" and len(order) - 1 == len(minimum)
     assert boxed_in.blocking_relation("red").free_given(order[0], frozenset())  # the first is free now
+    decided = len(boxed_in.decisions_s)
+    assert boxed_in.fewest_order() == order  # the same table again: looked up, not a decision
+    assert len(boxed_in.decisions_s) == decided
 
 
 def test_fewest_moves_the_minimum_and_no_more_than_paper() -> None:

@@ -61,6 +61,11 @@ class GraspBlockerCache:
             self._sets.clear()
         return [oid for oid, o in sorted(objects.items()) if o.location is Location.TABLE]
 
+    @property
+    def configuration(self) -> tuple[object, ...]:
+        """Where every object stood at the last ``begin()`` (rounded): the sets' cache key."""
+        return self._configuration
+
     def blockers_of(self, object_id: str) -> tuple[frozenset[str], ...]:
         key = (object_id, self._configuration)
         if key not in self._sets:

@@ -61,7 +61,10 @@ class TmpInterface:
             raise
         self._blockers_cache: tuple[tuple[object, ...], list[str]] | None = None
         self.grasp_blockers = GraspBlockerCache(self.toolkit)
-        self.decisions_s: list[float] = []  # each fewest_order's time, for the bench
+        # Each fewest decision's time, for the bench: one per configuration of the table (the engine
+        # asks again before every choice; on an unchanged table that is a look-up, not a decision).
+        self.decisions_s: list[float] = []
+        self._fewest_cache: tuple[tuple[object, ...], list[str]] | None = None
 
     def __enter__(self) -> TmpInterface:
         return self
@@ -118,12 +121,15 @@ class TmpInterface:
         that frees the target, then the target; empty when the target is not on the table or when
         nothing known frees it (the domain's costs decide then)."""
         started = time.perf_counter()
-        target = self.scene.target
-        on_table = self.grasp_blockers.begin()
-        cache = self.grasp_blockers
+        target, cache = self.scene.target, self.grasp_blockers
+        on_table = cache.begin()
+        if self._fewest_cache is not None and self._fewest_cache[0] == cache.configuration:
+            return list(self._fewest_cache[1])  # asked again on the same scene: not a decision
         order = fewest_removal(target, cache.blockers_of, on_table, cost_of=cache.query_cost) if target in on_table else None
+        answer = [] if order is None else [*order, target]
+        self._fewest_cache = (cache.configuration, answer)
         self.decisions_s.append(time.perf_counter() - started)
-        return [] if order is None else [*order, target]
+        return list(answer)
 
     def fewest_objects(self) -> int | None:
         """The exhaustive minimum number of objects to move before the target can be taken (None:
