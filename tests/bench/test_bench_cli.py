@@ -57,6 +57,6 @@ def test_a_small_sweep_writes_rows_tables_and_plots(tmp_path: Path) -> None:
 def test_bad_options_are_input_errors(tmp_path: Path) -> None:
     runner = CliRunner()
     for args in (["--objects", "4,x"], ["--selection", "cheapest"], ["--scheduler", "tcp://x:1"],
-                 ["--grasps", "diagonal"], ["--layout", "heap"], ["--profile", "tidy"]):
+                 ["--grasps", "diagonal"], ["--layout", "heap"], ["--profile", "tidy"], ["--idle-retries", "-1"]):
         result = runner.invoke(cli, ["bench", *args, "--out", str(tmp_path)])
         assert result.exit_code == 2, (args, result.output)

@@ -9,11 +9,12 @@ from tmp_idan_cli.bench.store import row_key
 
 def test_the_default_profile_is_the_papers_clutter() -> None:
     axes = PROFILES[DEFAULT_PROFILE]
-    assert (DEFAULT_PROFILE, axes.layout, axes.grasps) == ("paper-like", None, ("side",))
+    assert (DEFAULT_PROFILE, axes.layout, axes.grasps, axes.idle_retries) == ("paper-like", None, ("side",), 3)
     assert PROFILES["scatter"] == SceneAxes() and SceneAxes().label == ""  # old rows stay resumable
     assert scene_axes("scatter", grasps=("side",)).label == "grasps=side"
-    assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side"
-    assert scene_axes("paper-like", layout="packed", grasps=("top", "side")).label == "layout=packed grasps=top+side"
+    assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side idle_retries=3"
+    assert scene_axes("paper-like", layout="packed", grasps=("top", "side"), idle_retries=0).label == (
+        "layout=packed grasps=top+side idle_retries=0")
 
 
 def test_the_axes_reach_the_scenario_and_the_key() -> None:
@@ -25,8 +26,10 @@ def test_the_axes_reach_the_scenario_and_the_key() -> None:
     scenario = load_run_scenario(spec).scenario
     assert scenario.clutter.layout.value == "packed" and [g.value for g in scenario.grasps] == ["side"]
     assert scenario.selection.value == "fewest" and len(scenario.objects) == 8
+    assert scenario.limits.idle_retries == 3 and scenario.limits.depth == 100  # only the retries change
     plain = load_run_scenario(scatter).scenario
     assert plain.clutter.layout.value == "scatter" and [g.value for g in plain.grasps] == ["top", "side"]
+    assert plain.limits.idle_retries is None
     row = {"objects": 8, "run": 0, "seed": spec.seed, "selection": "fewest", "scene": paper_like.label}
     assert row_key(row) == spec.key
 

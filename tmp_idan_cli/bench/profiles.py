@@ -7,6 +7,13 @@ default.  ``scatter`` is the same tables with top and side grasps, which block t
 less.  A packed lattice with side grasps is no profile: a side grasp needs about 25 mm free on
 both sides, so on 8-12 mm gaps no pick frees anything (8 objects: d = 100, nothing moved, 260 s).
 ``--layout`` and ``--grasps`` override a profile's axes.
+
+``idle_retries`` bounds the graphs grown again on a table where the last one found no feasible
+state (the scenario's ``limits.idle_retries``).  The shipped files leave it unbounded (the paper's
+probabilistic completeness, up to ``limits.depth`` = 100 graphs); with side grasps a run where no
+hand reaches anything then grows all 100 (clutter-8, ``paper``: d = 100, no motion query, 30 min
+of wall time at load 15-20), which alone would take the sweep past its hour.  ``paper-like`` stops
+such a run after 3 retries (``--idle-retries`` overrides); it ends ``no_feasible_state``.
 """
 
 from __future__ import annotations
@@ -18,21 +25,23 @@ from tmp_idan_cli.schema.scenario import GraspKind, Layout
 
 @dataclass(frozen=True)
 class SceneAxes:
-    """Overrides of the base scenario's clutter layout and grasp kinds (``None``: the file's)."""
+    """Overrides of the base scenario's clutter layout, grasp kinds and idle retries (``None``: the file's)."""
 
     layout: str | None = None
     grasps: tuple[str, ...] | None = None
+    idle_retries: int | None = None
 
     @property
     def label(self) -> str:
         """Part of a row's key: empty for the shipped tables (rows from before the axes existed)."""
         parts = ([f"layout={self.layout}"] if self.layout else []) + (
-            [f"grasps={'+'.join(self.grasps)}"] if self.grasps else [])
+            [f"grasps={'+'.join(self.grasps)}"] if self.grasps else []) + (
+            [f"idle_retries={self.idle_retries}"] if self.idle_retries is not None else [])
         return " ".join(parts)
 
 
 PROFILES: dict[str, SceneAxes] = {
-    "paper-like": SceneAxes(grasps=("side",)),
+    "paper-like": SceneAxes(grasps=("side",), idle_retries=3),
     "scatter": SceneAxes(),
 }
 DEFAULT_PROFILE = "paper-like"
@@ -43,6 +52,8 @@ GRASP_KINDS = tuple(kind.value for kind in GraspKind)
 MINIMUM_MAX_OBJECTS = 10
 
 
-def scene_axes(profile: str, layout: str | None = None, grasps: tuple[str, ...] | None = None) -> SceneAxes:
+def scene_axes(profile: str, layout: str | None = None, grasps: tuple[str, ...] | None = None,
+               idle_retries: int | None = None) -> SceneAxes:
     base = PROFILES[profile]
-    return SceneAxes(layout or base.layout, grasps or base.grasps)
+    return SceneAxes(layout or base.layout, grasps or base.grasps,
+                     base.idle_retries if idle_retries is None else idle_retries)

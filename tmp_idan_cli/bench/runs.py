@@ -89,8 +89,10 @@ def load_run_scenario(spec: RunSpec) -> LoadedScenario:
     grasps = tuple(GraspKind(g) for g in spec.axes.grasps) if spec.axes.grasps else base.grasps
     # The generator raises TableFull for an impossible count; the sweep reports that run as failed.
     generated = generate_clutter(clutter, spec.seed, base.table)
+    limits = base.limits if spec.axes.idle_retries is None else base.limits.model_copy(
+        update={"idle_retries": spec.axes.idle_retries})
     scenario = base.model_copy(update={
         "seed": spec.seed, "clutter": clutter, "objects": generated.objects, "target": generated.target,
-        "selection": Selection(spec.selection), "grasps": grasps,
+        "selection": Selection(spec.selection), "grasps": grasps, "limits": limits,
     })
     return dataclasses.replace(loaded, scenario=scenario, path=f"clutter-{spec.objects} run {spec.run}")

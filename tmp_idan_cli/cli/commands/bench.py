@@ -100,6 +100,9 @@ class _Progress:
               "scatter (the same tables, top and side grasps).")
 @click.option("--layout", type=click.Choice(LAYOUTS), help="Override the profile's clutter layout.")
 @click.option("--grasps", callback=_grasps, help="Override the profile's grasp kinds, e.g. side or top,side.")
+@click.option("--idle-retries", type=click.IntRange(0, 10_000),
+              help="Override the profile's bound on graphs grown again on a table where the last found no "
+              "feasible state (paper-like: 3; scatter: the files' own, unbounded).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), default="bench-out", callback=_reject_empty,
               show_default=True, help="Directory for runs.csv, runs.json and the plots; a re-run resumes it.")
 @click.option("--pddl/--no-pddl", default=True, show_default=True,
@@ -117,7 +120,7 @@ class _Progress:
 @click.option("--faults", type=FaultsParam(), help="Inject failures in every run, e.g. grasp_miss=0.3,slip=0.05.")
 @debug_option
 def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], profile: str,
-          layout: str | None, grasps: tuple[str, ...] | None, out_dir: Path, pddl: bool,
+          layout: str | None, grasps: tuple[str, ...] | None, idle_retries: int | None, out_dir: Path, pddl: bool,
           pddl_depth: int, perception: str, workers: int, executor: str, scheduler: str | None,
           faults: dict[str, float] | None) -> None:
     """Sweep object counts × runs and report the paper's Tables I and II and Fig. 5.
@@ -148,7 +151,7 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
         raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
     _require_bench_extra(pddl, executor)
     options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler,
-                           perception, faults, scene_axes(profile, layout, grasps))
+                           perception, faults, scene_axes(profile, layout, grasps, idle_retries))
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     try:
         with Progress(*columns, console=progress_console()) as live:
