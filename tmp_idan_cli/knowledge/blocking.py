@@ -196,7 +196,8 @@ def _picks_cannot_free(target: str, useful_grasps: Callable[[str], tuple[frozens
             return False
         if target in _largest_trap(grasps):
             return True
-        for x in sorted(o for o, sets in grasps.items() if o not in pickable for s in sets for o in s):
+        in_the_way = {x for y, sets in grasps.items() if y not in pickable for s in sets for x in s}
+        for x in sorted(in_the_way):
             if x not in first_seen:
                 order += 1
                 first_seen[x] = order
