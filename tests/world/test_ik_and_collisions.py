@@ -103,6 +103,23 @@ def test_nested_saved_blocks_each_restore_what_they_began_with(world) -> None:  
     assert world.arm_config(Arm.RIGHT) == q0 and world.object_pose("g1") == pose0
 
 
+def test_nested_probes_restore_what_each_one_moved(world) -> None:  # type: ignore[no-untyped-def]
+    # saved() restores only the objects moved inside it: an inner probe's move, undone by the inner
+    # probe, must not be mistaken by the outer one for where the object stood.
+    pose0, red0 = world.object_pose("g1"), world.object_pose("red")
+    away = ((0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0))
+    with world.saved():
+        with world.saved():
+            world.set_object_pose("g1", away)
+        assert world.object_pose("g1") == pose0
+        world.set_object_pose("red", away)
+        with world.saved():
+            world.set_object_pose("red", ((0.0, 0.5, 1.0), (0.0, 0.0, 0.0, 1.0)))
+        assert world.object_pose("red")[0] == away[0]
+    assert world.object_pose("g1") == pose0
+    assert world.object_pose("red") == red0
+
+
 def test_arm_space_implements_the_motion_protocol(world) -> None:  # type: ignore[no-untyped-def]
     from tmp_idan_cli.motion.protocol import ConfigurationSpace, dimension
 
