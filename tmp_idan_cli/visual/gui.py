@@ -23,6 +23,7 @@ import contextlib
 import math
 import os
 import signal
+import threading
 import time
 from typing import Any, Sequence
 
@@ -64,7 +65,15 @@ class GuiMirror:
             target=run_window, name="tmp-idan-gui", daemon=True,
             args=(sim.scene, self.joints, self.object_ids, self.poses, self.written, self.shown, self.frames,
                   quiet.DEBUG))
-        self.process.start()
+        # Ctrl-C is the planner's (it stops the run, then closes the window): an ignored SIGINT is
+        # inherited through exec, so the window's process never sees one, even while it starts
+        main = threading.current_thread() is threading.main_thread()
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            self.process.start()
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, previous)
         sim.add_step_hook(MIRROR_EVERY_STEPS, self.update)
 
     def update(self) -> None:
@@ -101,7 +110,7 @@ def run_window(scene: Any, joints: Sequence[int], object_ids: Sequence[str], pos
     from tmp_idan_cli.world import quiet
     from tmp_idan_cli.world.scene_builder import build_scene
 
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the planner's: it stops the run, then closes us
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # as it started (the planner's Ctrl-C), if started off the main thread
     parent = os.getppid()
     quiet.set_debug(debug)
     if not debug:  # the GUI client talks on fds 1 and 2 all its life (GL context, threads)
