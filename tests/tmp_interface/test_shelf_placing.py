@@ -9,15 +9,14 @@ from __future__ import annotations
 
 import math
 
-from conftest import LIMITS
-
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm, Place
 from tmp_idan_cli.task_planner.protocol import AckStatus, Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
 from tmp_idan_cli.tmp_interface.motions import clamp_near_limits
-from tmp_idan_cli.world.specs import ObjectSpec, RegionSpec, SceneSpec
+from tmp_idan_cli.world.specs import Limits, ObjectSpec, RegionSpec, SceneSpec
 
+LIMITS = Limits(depth=10, motion_time_s=1.0, motion_checks=8000)  # as the other TMP-interface scenes
 SHELF = SceneSpec(
     objects=(
         ObjectSpec("red", "cylinder", (0.85, 0.05), radius=0.018, height=0.10, color="red"),
