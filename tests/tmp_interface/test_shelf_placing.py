@@ -9,16 +9,16 @@ from __future__ import annotations
 
 import math
 
-from conftest import LIMITS
 from scene_objects import cylinder
 
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm, Place
-from tmp_idan_cli.schema.scenario import Scene, Table
+from tmp_idan_cli.schema.scenario import Limits, Scene, Table
 from tmp_idan_cli.task_planner.protocol import AckStatus, Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
 from tmp_idan_cli.tmp_interface.motions import clamp_near_limits
 
+LIMITS = Limits(depth=10, motion_time_s=1.0, motion_checks=8000)  # as the other TMP-interface scenes
 SHELF = Scene(
     objects=(
         cylinder("red", (0.85, 0.05), radius=0.018, height=0.10, color="red"),
