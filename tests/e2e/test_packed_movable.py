@@ -61,7 +61,7 @@ def _movable(scene: Scene, poses: dict, on_table: tuple[str, ...]) -> list[tuple
                             break
                 with tk.world.saved():
                     tk.world.set_fingers(arm, CLOSED_FINGERS)
-                    if _push_plans(tk, arm, oid):
+                    if _push_plans(tk, arm, oid, set()):
                         found.append((oid, arm.value, "push"))
     return found
 

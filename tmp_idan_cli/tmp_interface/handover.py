@@ -86,7 +86,7 @@ def handover(tk: MotionToolkit, task: Task) -> Acknowledgement:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the {taker.value} arm is not empty")
     plans = _giver_plans(tk, giver, taker, oid)
     if not plans:
-        return acknowledge(AckStatus.NO_IK, task, ep, f"no handover pose for {oid}" + _kept_note(giver, oid))
+        return acknowledge(AckStatus.NO_IK, task, ep, f"no handover pose for {oid}" + _kept_or_back(tk, ep, giver, oid))
     path = None
     for hp in plans[:2]:
         path = tk.plan(ep, giver, tk.kb.arm_joints(giver), hp.q_giver, f"carry {oid} to handover")
@@ -94,7 +94,7 @@ def handover(tk: MotionToolkit, task: Task) -> Acknowledgement:
             break
     if path is None:
         return acknowledge(AckStatus.NO_MOTION_PLAN, task, ep, f"no path bringing {oid} to the handover pose"
-                           + _kept_note(giver, oid))
+                           + _kept_or_back(tk, ep, giver, oid))
     if not tk.carry(ep, giver, path):
         retreat_to_home(tk, ep, giver)
         return slipped(tk, ep, task)
@@ -132,10 +132,14 @@ def _take(tk: MotionToolkit, ep: Episode, task: Task, giver: Arm, taker: Arm, oi
                        + _back_note(tk, ep, giver, oid))
 
 
-def _kept_note(giver: Arm, oid: str) -> str:
-    """Nothing moved yet: the giver keeps the object, for the domain's alternative to the handover
-    (the left arm's table buffer) or, failing that, the next graph's resume from the hand.  Putting
-    it back here would leave that alternative nothing to place, and the next graph the same choice."""
+def _kept_or_back(tk: MotionToolkit, ep: Episode, giver: Arm, oid: str) -> str:
+    """Nothing moved yet.  An object the left hand would hand over stays there, for the domain's
+    alternative (the left arm's table buffer) or, failing that, the next graph's resume from the
+    hand: putting it back would leave that alternative nothing to place.  The target has no
+    alternative to its handover: kept, every next graph would resume into the same failure, so it
+    goes back on the table, where the other arm may pick it (hidden-behind-tall: G4 does)."""
+    if oid == tk.sim.scene.target:
+        return _back_note(tk, ep, giver, oid)
     return f"; {oid} stays in the {giver.value} hand"
 
 

@@ -101,8 +101,7 @@ def _execute(scenario_file: str, options: Any, observer: Any, cancel: Cancel, ou
         click.echo(str(warning), err=True)
     if isinstance(observer, LiveProgress):  # show the limit in force, the file's unless overridden
         observer.depth_limit = options.depth_limit or loaded.scenario.limits.depth
-    with stop_on_signals(cancel, stopping_notice):  # Ctrl-C and SIGTERM: finish the report, then exit
-        return plan_scenario(loaded, options, observer=observer, cancel=cancel, watchers=outputs.make_watchers())
+    return plan_scenario(loaded, options, observer=observer, cancel=cancel, watchers=outputs.make_watchers())
 
 
 def _finish(report: Any, as_json: bool, render: bool) -> None:
@@ -134,16 +133,19 @@ def _run(options: dict[str, Any], *, traced: bool) -> None:
         click.echo(f"tmp-idan: warning: {plan_options.planner} depends on thread timing; the same seed "
                    "may not give the same plan (the default does)", err=True)
     cancel = Cancel()
-    try:
-        if traced:
-            observer = None if as_json else TraceRenderer(console())
-            report = _execute(scenario_file, plan_options, observer, cancel, outputs)
-        else:
-            with LiveProgress(progress_console(), scenario_file, plan_options.depth_limit) as progress:
-                report = _execute(scenario_file, plan_options, progress, cancel, outputs)
-        outputs.write_report(report.to_json())
-    finally:
-        outputs.close()
+    # Ctrl-C and SIGTERM from here on: finish the report, then exit.  Installed before the progress
+    # line shows "starting the simulator", so a signal during the loading still ends in a report.
+    with stop_on_signals(cancel, stopping_notice):
+        try:
+            if traced:
+                observer = None if as_json else TraceRenderer(console())
+                report = _execute(scenario_file, plan_options, observer, cancel, outputs)
+            else:
+                with LiveProgress(progress_console(), scenario_file, plan_options.depth_limit) as progress:
+                    report = _execute(scenario_file, plan_options, progress, cancel, outputs)
+            outputs.write_report(report.to_json())
+        finally:
+            outputs.close()
     _finish(report, as_json, render=True)
 
 
