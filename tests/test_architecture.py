@@ -20,3 +20,9 @@ def test_the_engine_and_the_schema_stand_below_the_geometry() -> None:
     for low in ("schema", "andor", "task_planner", "trace"):
         assert not geometry & set(arrows[low]), low
     assert "task_planner" in arrows["tmp_interface"] and "tmp_interface" not in arrows["task_planner"]
+
+
+def test_the_world_never_imports_what_draws_it() -> None:
+    # the --gui window is handed to the simulation by its caller (Simulation(scene, window=...))
+    arrows = package_arrows()
+    assert "visual" not in arrows["world"] and "world" in arrows["visual"]

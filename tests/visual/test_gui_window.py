@@ -19,6 +19,7 @@ from tmp_idan_cli.cli.main import cli
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario_loader import load_scenario
 from tmp_idan_cli.world import baxter_model as bm
+from tmp_idan_cli.visual.gui import GuiMirror
 from tmp_idan_cli.world.simulation import Simulation
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -67,7 +68,7 @@ def wait_for(done, timeout_s: float = 120.0) -> None:  # type: ignore[no-untyped
 
 
 def test_the_window_opens_beside_the_run_and_follows_the_arm(display: str) -> None:
-    sim = Simulation(load_scenario(str(TARGET_FREE)).scenario, gui=True)
+    sim = Simulation(load_scenario(str(TARGET_FREE)).scenario, window=GuiMirror)
     window = sim.window
     assert window is not None and window.process.is_alive()
     wait_for(lambda: window.shown.value == window.written.value)  # opened, drew the settled scene
@@ -100,7 +101,7 @@ def test_plan_with_the_window_makes_the_same_plan_and_leaves_no_process(display:
 
 
 def test_a_screenshot_of_the_window_is_framed_on_table_and_robot(display: str, tmp_path: Path) -> None:
-    sim = Simulation(load_scenario(str(TARGET_FREE)).scenario, gui=True)
+    sim = Simulation(load_scenario(str(TARGET_FREE)).scenario, window=GuiMirror)
     window = sim.window
     assert window is not None
     wait_for(lambda: window.shown.value == window.written.value)

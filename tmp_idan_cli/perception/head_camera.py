@@ -23,6 +23,7 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from tmp_idan_cli.robot import baxter
 from tmp_idan_cli.schema.scenario import Scene
 from tmp_idan_cli.world.quiet import import_pybullet, quiet
 from tmp_idan_cli.world.scene_builder import TABLE_RGBA, build_scene
@@ -38,8 +39,6 @@ WIDTH, HEIGHT = 640, 260
 FOCAL_PIXELS = 449.2
 VERTICAL_FOV_DEG = math.degrees(2 * math.atan(HEIGHT / 2 / FOCAL_PIXELS))
 NEAR, FAR = 0.2, 2.5  # m: the depth buffer's clipping planes, the camera's range
-CAMERA_LINK = "head_camera_link"
-PAN_LINK = "head"  # the head_pan joint's child: the camera turns about its z axis
 TABLE_SLAB = 0.02  # m: the table's top, all of the table the camera client holds
 PARKED = (0.0, 0.0, -30.0)  # where an object that must not be rendered waits, far below the floor
 
@@ -90,12 +89,12 @@ class HeadCamera:
 
         self.np = np
         self.p = p = import_pybullet()
-        link = sim.ix.link_index[CAMERA_LINK]
+        link = sim.ix.link_index[baxter.HEAD_CAMERA_LINK]
         state = p.getLinkState(sim.robot, link, computeForwardKinematics=True, physicsClientId=sim.client)
-        axis = p.getLinkState(sim.robot, sim.ix.link_index[PAN_LINK], physicsClientId=sim.client)[4]
+        axis = p.getLinkState(sim.robot, sim.ix.link_index[baxter.HEAD_PAN_LINK], physicsClientId=sim.client)[4]
         aim = (scene.table.center[0], scene.table.center[1], scene.table.height)
         self.eye, self.pan = _panned_eye(np.array(state[4], dtype=float), np.array(axis, dtype=float), aim,
-                                         sim.ix.upper[sim.ix.joint_index["head_pan"]])
+                                         sim.ix.upper[sim.ix.joint_index[baxter.HEAD_PAN_JOINT]])
         with quiet():
             self.client = p.connect(p.DIRECT)
         try:

@@ -56,6 +56,11 @@ PAD_BEYOND_TIP = 0.0035  # the paddle tips reach this far past the gripper frame
 # both hands (the right one, 46.2 mm, with slack either side: a cylinder of radius 2 cm fits).
 MAX_GRASP_WIDTH = 0.040
 
+# --- the head -----------------------------------------------------------------------------------
+HEAD_PAN_JOINT = "head_pan"  # held at 0 (facing forward) by the simulation
+HEAD_PAN_LINK = "head"  # the head_pan joint's child: the camera turns about its z axis
+HEAD_CAMERA_LINK = "head_camera_link"  # the RGB-D camera's frame (optical axis +z)
+
 # --- the workspace around it --------------------------------------------------------------------
 # Storage beside the right arm, clear of the default table's footprint (x 0.275..0.635,
 # y -0.89..-0.47), as in the paper's experiments: 42 slots 5.5 cm apart, all 42 reachable top-down

@@ -29,6 +29,12 @@ from tmp_idan_cli.world.simulation import Simulation
 BLOCKER_GRASPS_PER_ARM = 8  # grasps scored per arm when looking for what obstructs the target
 
 
+def _gui_window() -> Callable[[Simulation], Any]:
+    from tmp_idan_cli.visual.gui import GuiMirror  # lazily: only --gui loads the window's code
+
+    return GuiMirror
+
+
 class TmpInterface:
     """Owns the simulation, the planning copy, perception, the knowledge base and the planner choice.
 
@@ -40,7 +46,7 @@ class TmpInterface:
                  cancel: Callable[[], bool] | None = None, perception: PerceptionSettings = PerceptionSettings(),
                  on_first_seen: FirstSeen | None = None):
         self.scene: Scene = scenario
-        self.sim = Simulation(self.scene, gui=gui)
+        self.sim = Simulation(self.scene, window=_gui_window() if gui else None)
         self.perception: Any = None
         try:
             # The planning copy holds only what perception reports: with the camera, nothing yet.

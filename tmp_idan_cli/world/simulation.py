@@ -5,9 +5,10 @@ from __future__ import annotations
 import contextlib
 import math
 import os
-from typing import Callable, Sequence
+from typing import Callable, Protocol, Sequence
 
 from tmp_idan_cli.errors import TmpIdanError
+from tmp_idan_cli.robot import baxter
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import Scene
 from tmp_idan_cli.world import baxter_model as bm
@@ -33,14 +34,23 @@ def display_available() -> bool:
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
+class Window(Protocol):
+    """A view of the simulation (the ``--gui`` mirror): it poses itself from the simulation's step
+    hooks, and is closed with it."""
+
+    def close(self) -> None: ...
+
+
 class Simulation(ClientQueries):
     """A DIRECT (or GUI) client with a dynamic scene; Baxter loads with visuals only under GUI.
 
     No self-collision here: enabling it makes the position-controlled arm drift off target.
     """
 
-    def __init__(self, scene: Scene, *, gui: bool = False):
-        if gui and not display_available():
+    def __init__(self, scene: Scene, *, window: Callable[[Simulation], Window] | None = None):
+        """``window``: opens a view of this simulation once it is built (the caller's, so that the
+        world never imports what draws it)."""
+        if window is not None and not display_available():
             # pybullet's GUI client calls exit() from C when it finds no X server
             raise NoDisplayError("--gui needs a display, and DISPLAY is not set: run without --gui "
                                  "(headless), or under xvfb-run to record a virtual screen")
@@ -74,12 +84,8 @@ class Simulation(ClientQueries):
             for j, v in zip(self.ix.finger_joints(arm), self._finger_open(arm)):
                 p.resetJointState(self.robot, j, v, physicsClientId=self.client)
                 self._targets[j] = v
-        self._targets[self.ix.joint_index["head_pan"]] = 0.0
-        self.window = None
-        if gui:
-            from tmp_idan_cli.visual.gui import GuiMirror
-
-            self.window = GuiMirror(self)
+        self._targets[self.ix.joint_index[baxter.HEAD_PAN_JOINT]] = 0.0
+        self.window: Window | None = window(self) if window is not None else None
         self.step(60)  # let the objects settle on the table
 
     def close(self) -> None:
