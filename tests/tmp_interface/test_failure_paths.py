@@ -8,7 +8,7 @@ everything else (IK, planning, execution, the put-back) runs for real.
 
 from __future__ import annotations
 
-from conftest import FREE, LIMITS
+from interface_scenes import FREE, LIMITS
 
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm, Place

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from conftest import FREE
+from interface_scenes import FREE
 from scene_objects import cylinder, region
 
 from tmp_idan_cli.perception.scene_perception import Location
