@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 from schema_paths import ROOT
 
-from tmp_idan_cli.errors import SchemaError, SemanticError
+from tmp_idan_cli.errors import InputSyntaxError, SchemaError, SemanticError
 from tmp_idan_cli.schema.domain import Cost, CostTerm, Domain, HyperArc, Node, ObjectSelector
 from tmp_idan_cli.schema.skill_catalogue import KNOWN_SKILLS, SKILL_CATALOGUE, After, Needs
 from tmp_idan_cli.schema.domain_checks import derivable, may_bind
@@ -121,3 +121,19 @@ def test_the_catalogue_says_who_holds_the_object() -> None:
     assert SKILL_CATALOGUE["push"].needs is Needs.EMPTY and SKILL_CATALOGUE["push"].after is After.NOBODY
     assert SKILL_CATALOGUE["handover"].after is After.RECEIVING_ARM
     assert SKILL_CATALOGUE["place"].to_hint() == "'to: storage', 'to: goal' or 'to: table'"
+
+
+def test_a_domain_file_edited_between_loads_is_read_afresh(tmp_path: Path) -> None:
+    # load_domain keeps one parse per file content: an edit must never be answered from it
+    path = tmp_path / "pick-place.yaml"
+    text = (ROOT / "domains" / "pick-place.yaml").read_text(encoding="utf-8")
+    path.write_text(text, encoding="utf-8")
+    first = load_domain(str(path))
+    assert load_domain(str(path)) is first  # the same content: parsed once
+    path.write_text(text.replace("constant: 1\n", "constant: 7\n", 1), encoding="utf-8")
+    edited = load_domain(str(path))
+    assert edited.domain.hyper_arcs["pick_object"].cost.constant == 7
+    assert first.domain.hyper_arcs["pick_object"].cost.constant == 1
+    path.write_text(text.replace("hyper_arcs:", "hyper_arcs: [", 1), encoding="utf-8")
+    with pytest.raises(InputSyntaxError):  # a broken edit is an error, not the last good parse
+        load_domain(str(path))

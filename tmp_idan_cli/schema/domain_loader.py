@@ -8,13 +8,15 @@ duplicate ids together, then – only on a schema-valid model – the semantic c
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 from tmp_idan_cli.errors import Problem, SemanticError
 from tmp_idan_cli.schema.domain import Domain
 from tmp_idan_cli.schema.domain_checks import check_domain
 from tmp_idan_cli.schema.file_kinds import require_kind
+from tmp_idan_cli.schema.input_file import read_text
 from tmp_idan_cli.schema.pydantic_problems import start_document, validate_document
-from tmp_idan_cli.schema.yaml_positions import YamlDocument, load_yaml, parse_yaml
+from tmp_idan_cli.schema.yaml_positions import YamlDocument, parse_yaml
 
 
 @dataclass(frozen=True)
@@ -41,7 +43,16 @@ def load_domain(path: str, *, goal_required: bool = True) -> LoadedDomain:
 
     ``goal_required=False`` turns an unreachable goal into a warning (see ``check_domain``).
     """
-    return domain_from_document(load_yaml(path), goal_required=goal_required)
+    return _checked_domain(path, goal_required, read_text(path))
+
+
+@lru_cache(maxsize=16)
+def _checked_domain(path: str, goal_required: bool, text: str) -> LoadedDomain:
+    """One parse per file content: every scenario names its domain, and a bench or a batch of
+    validations loads the same one again and again (ruamel's parse is most of a validation's time).
+    Keyed on the text read (``read_text`` refuses special and oversized files first), so an edited
+    file is parsed afresh; only successes are kept, since errors raise."""
+    return domain_from_document(parse_yaml(text, path), goal_required=goal_required)
 
 
 def parse_domain(text: str, file: str = "<string>") -> LoadedDomain:
