@@ -100,7 +100,8 @@ def test_trace_and_plan_json_print_the_partial_report(signum: int) -> None:
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_bench_stops_its_workers_and_keeps_finished_rows(signum: int, tmp_path: Path) -> None:
     out = tmp_path / "bench"
-    status, output, took = run_until(["bench", "--objects", "4,64", "--runs", "1", "--no-pddl", "--out", str(out)],
+    status, output, took = run_until(["bench", "--profile", "scatter", "--objects", "4,64", "--runs", "1", "--no-pddl",
+                                      "--out", str(out)],
                                      r"4 objects, run 0", signum, ROOT)
     assert status == STATUS[signum], output[-2000:]
     assert took <= STOPPED_WITHIN_S
