@@ -72,6 +72,7 @@ def run_until(args: list[str], ready: str, signum: int, cwd: Path, timeout_s: fl
     return status, plain(output), time.monotonic() - sent_at
 
 
+@pytest.mark.alone
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_plan_prints_the_partial_report(signum: int) -> None:
     status, output, took = run_until(["plan", "scenarios/clutter-64.yaml"], r"[1-9]\d* motion attempts", signum, ROOT)
@@ -82,6 +83,7 @@ def test_plan_prints_the_partial_report(signum: int) -> None:
     assert "Traceback" not in output
 
 
+@pytest.mark.alone
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_trace_and_plan_json_print_the_partial_report(signum: int) -> None:
     # --json prints nothing until the end: the signal goes after the simulator's start (a fixed
@@ -97,6 +99,7 @@ def test_trace_and_plan_json_print_the_partial_report(signum: int) -> None:
     assert report["status"] == "interrupted" and report["events"]
 
 
+@pytest.mark.alone
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_bench_stops_its_workers_and_keeps_finished_rows(signum: int, tmp_path: Path) -> None:
     out = tmp_path / "bench"
