@@ -14,6 +14,9 @@ meshes would cost about 0.2 s a picture, and the arms rest beside the table betw
 real robot they would occlude part of it; here they never do).  Objects held in a gripper are not
 rendered either.  ``segmentation`` is PyBullet's mask of body ids: it stands in for a learned
 object detector (instance and class); everything metric comes from the depth image.
+
+``look`` points the same renderer from elsewhere: the wrist cameras under a shelf board
+(``hand_views.py``) use it with their own link's pose and a wider lens.
 """
 
 from __future__ import annotations
@@ -37,7 +40,6 @@ if TYPE_CHECKING:
 # objects up to 0.2 m tall: the rows above and below showed only the wall and the table's front.
 WIDTH, HEIGHT = 640, 260
 FOCAL_PIXELS = 449.2
-VERTICAL_FOV_DEG = math.degrees(2 * math.atan(HEIGHT / 2 / FOCAL_PIXELS))
 NEAR, FAR = 0.2, 2.5  # m: the depth buffer's clipping planes, the camera's range
 TABLE_SLAB = 0.02  # m: the table's top, all of the table the camera client holds
 PARKED = (0.0, 0.0, -30.0)  # where an object that must not be rendered waits, far below the floor
@@ -104,13 +106,23 @@ class HeadCamera:
             self.close()
             raise
         self.object_of_body = {b: oid for oid, b in self.bodies.objects.items()}
-        self.aim = _limited_aim(self.eye, aim, self.pan)
-        self.view = p.computeViewMatrix(self.eye.tolist(), list(self.aim),
-                                        [math.cos(self.pan), math.sin(self.pan), 0.0], physicsClientId=self.client)
-        self.projection = p.computeProjectionMatrixFOV(VERTICAL_FOV_DEG, WIDTH / HEIGHT, NEAR, FAR,
-                                                       physicsClientId=self.client)
         self.depth_noise = depth_noise
         self.rng = np.random.default_rng(seed)
+        # True while the camera looks from a wrist, nearly horizontally: ``measure`` then fits the
+        # footprints to the objects' sides (their top faces are seen edge-on).
+        self.side_view = False
+        self.aim = _limited_aim(self.eye, aim, self.pan)
+        self.look(self.eye, self.aim, (math.cos(self.pan), math.sin(self.pan), 0.0))
+
+    def look(self, eye: Any, aim: Any, up: Any, rows: int = HEIGHT, focal: float = FOCAL_PIXELS) -> None:
+        """Point the camera: from ``eye`` towards ``aim``, ``up`` upwards in the image; ``rows`` tall
+        and 640 columns wide, ``focal`` pixels from the lens (the head's by default)."""
+        np, p = self.np, self.p
+        self.eye = np.asarray(eye, dtype=float)
+        self.rows = rows
+        fov = math.degrees(2 * math.atan(rows / 2 / focal))
+        self.view = p.computeViewMatrix(self.eye.tolist(), list(aim), list(up), physicsClientId=self.client)
+        self.projection = p.computeProjectionMatrixFOV(fov, WIDTH / rows, NEAR, FAR, physicsClientId=self.client)
         self.view_matrix = np.array(self.view, dtype=float).reshape(4, 4).T  # world → camera (OpenGL)
         self.projection_matrix = np.array(self.projection, dtype=float).reshape(4, 4).T
         self.rays = self._pixel_rays()
@@ -125,10 +137,10 @@ class HeadCamera:
         # Where the tiny renderer samples a pixel, measured: at 0 of a column and 0.8 of a row, the
         # fitted centres on clutter-64 have no bias left (half a pixel off is a 0.9 mm bias).
         u = np.arange(WIDTH) / WIDTH * 2 - 1
-        v = 1 - (np.arange(HEIGHT) + 0.8) / HEIGHT * 2
+        v = 1 - (np.arange(self.rows) + 0.8) / self.rows * 2
         x = u[None, :] / self.projection_matrix[0, 0]
         y = v[:, None] / self.projection_matrix[1, 1]
-        cam = np.stack(np.broadcast_arrays(x, y, -np.ones((HEIGHT, WIDTH))), axis=-1)
+        cam = np.stack(np.broadcast_arrays(x, y, -np.ones((self.rows, WIDTH))), axis=-1)
         rotation = self.view_matrix[:3, :3].T  # camera → world
         return cam @ rotation.T
 
@@ -140,7 +152,7 @@ class HeadCamera:
         clip = cam @ self.projection_matrix.T
         ndc = clip[:, :2] / clip[:, 3:4]
         col = ((ndc[:, 0] + 1) / 2 * WIDTH).astype(int)
-        row = ((1 - ndc[:, 1]) / 2 * HEIGHT).astype(int)
+        row = ((1 - ndc[:, 1]) / 2 * self.rows).astype(int)
         return col, row, -cam[:, 2]
 
     def mirror(self, sim: Simulation, hidden: set[str]) -> None:
@@ -155,14 +167,15 @@ class HeadCamera:
 
     def capture(self) -> Frame:
         np, p = self.np, self.p
-        _, _, rgba, buffer, seg = p.getCameraImage(WIDTH, HEIGHT, self.view, self.projection,
+        rows = self.rows
+        _, _, rgba, buffer, seg = p.getCameraImage(WIDTH, rows, self.view, self.projection,
                                                    renderer=p.ER_TINY_RENDERER, physicsClientId=self.client)
-        d = np.asarray(buffer, dtype=float).reshape(HEIGHT, WIDTH)
+        d = np.asarray(buffer, dtype=float).reshape(rows, WIDTH)
         depth = FAR * NEAR / (FAR - (FAR - NEAR) * d)  # the non-linear OpenGL buffer, linearized
         if self.depth_noise > 0:
             depth = depth + self.rng.normal(0.0, self.depth_noise, depth.shape)
-        rgb = np.asarray(rgba, dtype=np.uint8).reshape(HEIGHT, WIDTH, 4)[:, :, :3]
-        return Frame(rgb, depth, np.asarray(seg, dtype=np.int64).reshape(HEIGHT, WIDTH))
+        rgb = np.asarray(rgba, dtype=np.uint8).reshape(rows, WIDTH, 4)[:, :, :3]
+        return Frame(rgb, depth, np.asarray(seg, dtype=np.int64).reshape(rows, WIDTH))
 
     def points(self, frame: Frame, mask: Any) -> np.ndarray:
         """The base-frame points of the masked pixels (N×3): the point cloud, back-projected."""

@@ -5,6 +5,9 @@ cloud in the base frame, points at the table's height are removed, the top face 
 surface at the highest level, and its outline, intersected with the top face's plane so that depth
 noise does not blur it sideways, is fitted by a circle (cylinders) or a minimum-area rectangle
 (boxes).  Edges where a nearer object cuts the top face off are left out of the circle fit.
+Seen from the side (a wrist camera under a shelf board, the top face edge-on) the footprint is
+fitted to the back-projected points instead: a circle through the cylinder's side, a rectangle
+around the box's sides and top; the height is the top's, as from above.
 """
 
 from __future__ import annotations
@@ -133,6 +136,8 @@ def _measure_segment(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice]
         t = (top_z - camera.eye[2]) / r[:, 2]
         return camera.eye[:2] + r[:, :2] * t[:, None]
 
+    if camera.side_view:
+        return _measure_from_the_side(camera, frame, crop, own, solid, top, z, oid, shape, top_z, table_z, tolerance)
     outline = _neighbours_outside(top)
     outline_xy = on_plane(outline)
     cut = _occluded_edges(outline, own, depth)
@@ -149,3 +154,28 @@ def _measure_segment(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice]
     rect = min_area_rectangle(outline_xy)
     return Measurement(oid, shape, rect.center, height, size=rect.size,
                        yaw=rect.yaw, top_pixels=int(top.sum()), complete=complete, at_border=at_border)
+
+
+def _measure_from_the_side(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice], own: np.ndarray,
+                           solid: np.ndarray, top: np.ndarray, z: np.ndarray, oid: str, shape: str,
+                           top_z: float, table_z: float, tolerance: float) -> Measurement | None:
+    """A nearly horizontal view (a hand camera under a shelf board): the top face is seen edge-on,
+    so the footprint comes from the point cloud of the sides, which the view shows square on."""
+    import numpy as np
+
+    depth = frame.depth[crop]
+    points = camera.eye + camera.rays[crop] * depth[..., None]
+    sides = solid & (z < top_z - tolerance)
+    cut = _occluded_edges(_neighbours_outside(own), own, depth)
+    at_border = bool(own[0].any() or own[-1].any() or own[:, 0].any() or own[:, -1].any())
+    complete = not cut.any() and not at_border
+    if int(sides.sum()) < MIN_TOP_PIXELS:
+        return None
+    height = top_z - table_z
+    if shape == "cylinder":
+        circle = fit_circle(points[sides][:, :2])
+        return Measurement(oid, shape, circle.center, height, radius=circle.radius,
+                           top_pixels=int(sides.sum()), complete=complete, at_border=at_border)
+    rect = min_area_rectangle(points[solid][:, :2])
+    return Measurement(oid, shape, rect.center, height, size=rect.size, yaw=rect.yaw,
+                       top_pixels=int(sides.sum()), complete=complete, at_border=at_border)
