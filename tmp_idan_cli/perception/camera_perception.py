@@ -12,6 +12,12 @@ mask's instances) and so stay stable across frames.  After that:
   object released out of the camera's view (storage and goal lie beside the table): the robot
   knows where it put it down;
 - an object seen before and hidden now keeps its last measurement.
+
+Under a shelf board the head camera sees none of the table: the wrist cameras look instead.  Each
+arm in turn holds its hand camera at its look pose in front of the shelf's opening (the TMP
+interface plans and executes that motion, ``hand_look``), the picture is measured from the side
+(``measure.py``), and the arm goes back.  An object a view cuts at the image's edge is taken from
+the other view; the table hidden from both views is where an unseen target may stand.
 """
 
 from __future__ import annotations
@@ -20,15 +26,23 @@ import math
 import time
 from typing import TYPE_CHECKING, Any
 
+from tmp_idan_cli.perception.hand_views import link_view
 from tmp_idan_cli.perception.head_camera import HeadCamera
 from tmp_idan_cli.perception.measure import Measurement, measure_frame
 from tmp_idan_cli.perception.quality import QualityLog
 from tmp_idan_cli.perception.scene_perception import Location, ObjectObservation, Observation, ScenePerception
+from tmp_idan_cli.robot import baxter
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import Box, Cylinder, Scene, SceneObject
 
 if TYPE_CHECKING:
+    from contextlib import AbstractContextManager
+    from typing import Callable
+
+    import numpy as np
+
     from tmp_idan_cli.perception.head_camera import Frame
+    from tmp_idan_cli.perception.measure import FrameMeasurement
     from tmp_idan_cli.perception.protocol import FirstSeen
     from tmp_idan_cli.world.simulation import Simulation
 
@@ -39,6 +53,10 @@ PROBE_HEIGHT = 0.04
 GRID_STEP = 0.01
 ROOM_CELLS = 2
 HIDDEN_BY = 0.01  # m: something this much nearer along the ray hides the point
+# The wrist cameras' pictures: 640 × 400 pixels over 90° × 64°, wide enough that the two halves of
+# a 0.9 m shelf overlap at its front row from 0.33 m away (the head camera's 71° left a gap).
+HAND_ROWS = 400
+HAND_FOCAL_PIXELS = 320.0
 
 
 class CameraPerception:
@@ -61,6 +79,15 @@ class CameraPerception:
         self.frame: Frame | None = None
         self._frame_key: tuple[Any, ...] | None = None
         self._last: Observation | None = None
+        # Set by the TMP interface when the scene has a shelf board: moves an arm's hand camera to
+        # its look pose for the duration (False: it could not); ``look_problems`` says why not.
+        self.hand_look: Callable[[Arm], AbstractContextManager[bool]] | None = None
+        self.look_problems: Callable[[], list[str]] = lambda: []
+        self.hand_views = 0
+
+    @property
+    def under_board(self) -> bool:
+        return self.scene.shelf_board is not None
 
     def close(self) -> None:
         self.camera.close()
@@ -71,6 +98,13 @@ class CameraPerception:
     def seen(self, object_id: str) -> bool:
         return object_id in self.first_seen
 
+    def never_saw(self, target: str) -> str:
+        """Which camera never saw the target, and why a look was not taken, for the run's status."""
+        if not self.under_board:
+            return f"the head camera never saw the target {target!r}"
+        problems = self.look_problems()
+        return f"the hand cameras never saw the target {target!r}" + (f" ({'; '.join(problems)})" if problems else "")
+
     # ----- one observation ----------------------------------------------------------------------
     def observe(self) -> Observation:
         sim = self.sim
@@ -79,10 +113,17 @@ class CameraPerception:
         arms = {arm: self.truth.observe_arm(arm) for arm in Arm}  # proprioception, not the camera
         if self._last is not None and key == self._frame_key:
             return Observation(self._last.objects, arms, self._last.hidden)  # nothing moved: same picture
+        if self.under_board and self.hand_look is None:
+            return Observation({}, arms, ())  # before the arms can move: nothing seen yet
         started = time.perf_counter()
         self.camera.mirror(sim, set(held))
-        frame = self.camera.capture()
-        measured = measure_frame(self.camera, frame, self.shapes, self.depth_noise, self.scene.table.height)
+        if self.under_board:
+            measured, hidden_grid = self._hand_views()
+            arms = {arm: self.truth.observe_arm(arm) for arm in Arm}  # back from their looks
+        else:
+            frame = self.frame = self.camera.capture()
+            measured = measure_frame(self.camera, frame, self.shapes, self.depth_noise, self.scene.table.height)
+            hidden_grid = self._hidden_from_camera(frame, measured.table_z) if self.scene.target not in self.known else None
         self.log.observation_s.append(time.perf_counter() - started)
         objects: dict[str, ObjectObservation] = {}
         newly_seen: list[str] = []
@@ -106,13 +147,45 @@ class CameraPerception:
             self.log.target_seen_at_start = self.scene.target in measured.objects
         self.observations += 1
         self.known = objects
-        self.frame, self._frame_key = frame, key
-        hidden = self._hidden_table(frame, objects, measured.table_z) if self.scene.target not in objects else ()
+        # The key after the looks: the arms' own motions are not a change of the scene.
+        self._frame_key = (sim.sim_time, tuple(sorted(held))) if self.under_board else key
+        hidden = (self._hidden_table(hidden_grid, objects, measured.table_z)
+                  if self.scene.target not in objects and hidden_grid is not None else ())
         self._last = Observation(objects, arms, hidden)
         for oid in newly_seen:
             if self.on_first_seen is not None:
                 self.on_first_seen(oid, objects[oid])
         return self._last
+
+    def _hand_views(self) -> tuple[FrameMeasurement, np.ndarray | None]:
+        """Both wrist cameras' pictures, measured and merged: per object the view that showed most
+        of it, uncut by the image's edge; the table hidden from every view taken."""
+        from tmp_idan_cli.perception.measure import FrameMeasurement
+
+        assert self.hand_look is not None
+        found: dict[str, Measurement] = {}
+        table_z: list[float] = []
+        hidden = None
+        for arm in Arm:
+            with self.hand_look(arm) as at_pose:
+                if not at_pose:
+                    continue
+                eye, aim, up = link_view(*self.sim.link_pose(baxter.HAND_CAMERA_LINK[arm.value]))
+                self.camera.look(eye, aim, up, HAND_ROWS, HAND_FOCAL_PIXELS)
+                self.camera.side_view = True
+                frame = self.frame = self.camera.capture()
+                self.hand_views += 1
+                m = measure_frame(self.camera, frame, self.shapes, self.depth_noise, self.scene.table.height)
+                table_z.append(m.table_z)
+                for oid, one in m.objects.items():
+                    if one.at_border:
+                        continue
+                    if oid not in found or (one.complete, one.top_pixels) > (found[oid].complete, found[oid].top_pixels):
+                        found[oid] = one
+                here = self._hidden_from_camera(frame, m.table_z)
+                hidden = here if hidden is None else hidden & here
+        z = sum(table_z) / len(table_z) if table_z else self.scene.table.height
+        return FrameMeasurement(z, found), hidden
 
     def _on_watched_table(self, m: Measurement) -> bool:
         """The camera watches the table: an object cut by the image's edge (say, on the storage pad
@@ -151,24 +224,39 @@ class CameraPerception:
         self.log.measured(spec, position, truth_spec, true_pos)
         return ObjectObservation(spec, position, orientation, m.yaw, math.pi / 2 if lying else 0.0, location)
 
-    def _hidden_table(self, frame: Frame, objects: dict[str, ObjectObservation], table_z: float) -> tuple[tuple[float, float], ...]:
-        """Table points where an unseen object could stand: hidden from the camera, not under a known object."""
+    def _table_grid(self, table_z: float) -> tuple[np.ndarray, tuple[int, int]]:
+        """The table's probe points (N×3, GRID_STEP apart, PROBE_HEIGHT above its top) and the grid's shape."""
         import numpy as np
 
         table = self.scene.table
         xs = np.arange(table.center[0] - table.size[0] / 2, table.center[0] + table.size[0] / 2, GRID_STEP)
         ys = np.arange(table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2, GRID_STEP)
         gx, gy = np.meshgrid(xs, ys, indexing="ij")
-        points = np.c_[gx.ravel(), gy.ravel(), np.full(gx.size, table_z + PROBE_HEIGHT)]
+        return np.c_[gx.ravel(), gy.ravel(), np.full(gx.size, table_z + PROBE_HEIGHT)], gx.shape
+
+    def _hidden_from_camera(self, frame: Frame, table_z: float) -> np.ndarray:
+        """Which probe points the camera's current view does not see (outside the picture counts as hidden)."""
+        import numpy as np
+
+        points, _ = self._table_grid(table_z)
         col, row, depth = self.camera.project(points)
-        hidden = np.zeros(len(points), dtype=bool)
-        inside = (col >= 0) & (col < frame.depth.shape[1]) & (row >= 0) & (row < frame.depth.shape[0])
+        inside = (col >= 0) & (col < frame.depth.shape[1]) & (row >= 0) & (row < frame.depth.shape[0]) & (depth > 0)
+        hidden = np.ones(len(points), dtype=bool) if self.under_board else np.zeros(len(points), dtype=bool)
         hidden[inside] = frame.depth[row[inside], col[inside]] < depth[inside] - HIDDEN_BY
+        return hidden
+
+    def _hidden_table(self, hidden_points: np.ndarray, objects: dict[str, ObjectObservation],
+                      table_z: float) -> tuple[tuple[float, float], ...]:
+        """Table points where an unseen object could stand: hidden from the camera, not under a known object."""
+        import numpy as np
+
+        points, shape = self._table_grid(table_z)
+        hidden = hidden_points.copy()
         for o in objects.values():
             if o.location is Location.TABLE:
                 near = np.hypot(points[:, 0] - o.position[0], points[:, 1] - o.position[1])
                 hidden &= near > o.spec.footprint_radius + GRID_STEP
-        grid = hidden.reshape(gx.shape)
+        grid = hidden.reshape(shape)
         # Room for the object searched for: the whole square of ROOM cells around a point is hidden.
         # (Every object has a small hidden strip behind it; a row of tall ones hides a wide area.)
         k = ROOM_CELLS

@@ -60,6 +60,9 @@ MAX_GRASP_WIDTH = 0.040
 HEAD_PAN_JOINT = "head_pan"  # held at 0 (facing forward) by the simulation
 HEAD_PAN_LINK = "head"  # the head_pan joint's child: the camera turns about its z axis
 HEAD_CAMERA_LINK = "head_camera_link"  # the RGB-D camera's frame (optical axis +z)
+# The wrist cameras' frames (the URDF's hand_camera_joint: on the cuff, 14 cm behind the gripper
+# frame); their optical axis +z is the gripper's approach direction.
+HAND_CAMERA_LINK: Mapping[str, str] = {"left": "left_hand_camera_link", "right": "right_hand_camera_link"}
 
 # --- the workspace around it --------------------------------------------------------------------
 # Storage beside the right arm, clear of the default table's footprint (x 0.275..0.635,

@@ -19,6 +19,7 @@ from tmp_idan_cli.knowledge.blocking import BlockingRelation, complete, exhausti
 from tmp_idan_cli.tmp_interface.grasp_blockers import GraspBlockerCache
 from tmp_idan_cli.tmp_interface.grasps import PRESHAPE_CHECK_MARGIN, GraspAccess, finger_preshape, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge, joint_distance
+from tmp_idan_cli.tmp_interface.look import HandLook
 from tmp_idan_cli.tmp_interface.pick import GraspPlan, grasp_plans
 from tmp_idan_cli.tmp_interface.skills import SKILLS
 from tmp_idan_cli.world.ik import solve_ik
@@ -61,6 +62,12 @@ class TmpInterface:
             self.knowledge = KnowledgeBase(self.perception, self.scene.target, reach_test=self._reach_test)
             self.toolkit = MotionToolkit(self.world, self.sim, self.knowledge, planner=planner,
                                          limits=self.scene.limits, seed=self.scene.seed, cancel=cancel)
+            if getattr(self.perception, "under_board", False):
+                # Under a shelf board perception looks with the wrist cameras: the arms must move.
+                look = HandLook(self.toolkit)
+                self.perception.hand_look = look
+                self.perception.look_problems = lambda: list(look.why.values())
+                self.knowledge.refresh()
             self.knowledge.sync(self.world)
         except BaseException:
             self.close()

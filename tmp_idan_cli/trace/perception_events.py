@@ -56,5 +56,5 @@ def target_not_seen(result: PlanResult, perception: Any) -> PlanResult:
     if result.solved or result.status is PlanStatus.INTERRUPTED or seen is None or seen(result.target):
         return result
     return replace(result, status=PlanStatus.TARGET_NOT_SEEN,
-                   message=f"the head camera never saw the target {result.target!r}: clearing what could "
+                   message=f"{perception.never_saw(result.target)}: clearing what could "
                            f"hide it did not reveal it ({result.message})")

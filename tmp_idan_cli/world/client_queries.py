@@ -26,6 +26,12 @@ class ClientQueries:
                                 physicsClientId=self.client)
         return tuple(s[4]), tuple(s[5])  # type: ignore[return-value]
 
+    def link_pose(self, link_name: str) -> Pose:
+        """A robot link's frame in the base frame (forward kinematics of the joints as they are)."""
+        s = self.p.getLinkState(self.robot, self.ix.link_index[link_name], computeForwardKinematics=True,
+                                physicsClientId=self.client)
+        return tuple(s[4]), tuple(s[5])  # type: ignore[return-value]
+
     def object_pose(self, object_id: str) -> Pose:
         pos, orn = self.p.getBasePositionAndOrientation(self.bodies.objects[object_id], physicsClientId=self.client)
         return tuple(pos), tuple(orn)  # type: ignore[return-value]
