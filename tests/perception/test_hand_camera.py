@@ -13,12 +13,13 @@ from scene_objects import box, cylinder
 from tmp_idan_cli.perception.protocol import PerceptionSettings
 from tmp_idan_cli.perception.quality import size_error
 from tmp_idan_cli.robot import baxter
-from tmp_idan_cli.schema.domain import Arm
+from tmp_idan_cli.schema.domain import Arm, Place
 from tmp_idan_cli.schema.scenario import Limits, Scene, Table
+from tmp_idan_cli.task_planner.protocol import Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
 
-# A narrow shelf (the look poses at y = ±0.10): the wide box in front hides the short cylinder
-# behind it from both wrist cameras, below the board 18 cm over the top.
+# A narrow shelf (the look poses at y = ±0.10), the board 18 cm over its top: the wide box in
+# front hides the short cylinder behind it from both wrist cameras.
 SHELF = Scene(
     objects=(
         cylinder("hidden", (0.86, 0.0), radius=0.015, height=0.08, color="red"),
@@ -40,6 +41,7 @@ def test_the_hand_cameras_measure_the_objects_under_the_board_and_the_arms_come_
         perception, kb = tmpi.perception, tmpi.knowledge
         assert perception.hand_views == 2 and perception.look_problems() == []
         assert set(kb.observation.objects) == {"front", "aside", "turned"}  # not the hidden one
+        assert kb.observation.hidden
         for oid in ("front", "aside", "turned"):
             seen, truth = kb.obj(oid), SHELF.object(oid)
             true_position, _ = tmpi.sim.object_pose(oid)
@@ -51,22 +53,36 @@ def test_the_hand_cameras_measure_the_objects_under_the_board_and_the_arms_come_
             assert max(abs(a - b) for a, b in zip(kb.arm_joints(arm), baxter.HOME[arm.value])) < 0.05
 
 
-def test_an_object_behind_the_front_one_is_seen_once_the_front_one_is_gone() -> None:
-    with TmpInterface(SHELF, perception=CAMERA) as tmpi:
+# Two tall cylinders side by side, far enough apart for a side grasp between them, hide a short one
+# behind from both wrist cameras (each sees it through a different one): one removal reveals it.
+ROW = Scene(
+    objects=(
+        cylinder("hidden", (0.88, 0.0), radius=0.012, height=0.07, color="red"),
+        cylinder("front_l", (0.74, 0.032), radius=0.019, height=0.13),
+        cylinder("front_r", (0.74, -0.032), radius=0.019, height=0.13),
+    ),
+    target="hidden",
+    table=Table(center=(0.785, 0.0), size=(0.25, 0.30), height=-0.10, ceiling=0.18),
+    grasps=("side",),
+    limits=Limits(depth=10, motion_time_s=1.0, motion_checks=8000),
+    seed=3,
+)
+
+
+def test_an_object_behind_the_front_row_is_seen_once_a_pick_and_place_clears_its_way() -> None:
+    with TmpInterface(ROW, perception=CAMERA) as tmpi:
         kb = tmpi.knowledge
-        assert not kb.knows("hidden")
-        assert kb.observation.hidden  # the shelf behind the box could hide the target
-        measured = {oid: kb.obj(oid).position for oid in ("aside", "turned")}
-        # the front box goes to the storage pad, as a pick and place would put it
-        p = tmpi.sim.p
-        p.resetBasePositionAndOrientation(tmpi.sim.bodies.objects["front"], (0.45, -0.62, -0.03), (0, 0, 0, 1),
-                                          physicsClientId=tmpi.sim.client)
-        tmpi.sim.step(10)
-        kb.refresh()
-        assert kb.knows("hidden") and tmpi.perception.first_seen["hidden"] == 1
+        assert set(kb.observation.objects) == {"front_l", "front_r"}
+        assert kb.observation.hidden  # the shelf behind the row could hide the target
+        left_before = kb.obj("front_l").position
+        assert tmpi.execute(Task("pick", "front_r", Arm.RIGHT)).ok
+        assert not kb.knows("hidden")  # no look while the skill runs
+        ack = tmpi.execute(Task("place", "front_r", Arm.RIGHT, Place.STORAGE))
+        assert ack.ok, ack.message
+        # the look after the action sees behind the gap
+        assert kb.knows("hidden") and tmpi.perception.first_seen["hidden"] > 0
         seen = kb.obj("hidden")
         assert math.dist(seen.position, tmpi.sim.object_pose("hidden")[0]) < 0.003
-        assert size_error(seen.spec, SHELF.object("hidden")) < 0.004
-        # ids stay with their objects across the two observations
-        for oid, before in measured.items():
-            assert math.dist(kb.obj(oid).position, before) < 0.002
+        assert size_error(seen.spec, ROW.object("hidden")) < 0.004
+        # ids stay with their objects across the observations
+        assert math.dist(kb.obj("front_l").position, left_before) < 0.002

@@ -83,7 +83,12 @@ class CameraPerception:
         # its look pose for the duration (False: it could not); ``look_problems`` says why not.
         self.hand_look: Callable[[Arm], AbstractContextManager[bool]] | None = None
         self.look_problems: Callable[[], list[str]] = lambda: []
+        # False while a skill runs: a look between its steps would swing an arm out of a grasp or
+        # a release (it knocked just-placed objects over); the skill's own checks then read the
+        # objects it handled from the arm's record, and the next look follows the action.
+        self.looks_allowed = True
         self.hand_views = 0
+        self.picture_cpu_s: list[float] = []  # per hand-camera picture: render and measurement, CPU
 
     @property
     def under_board(self) -> bool:
@@ -115,6 +120,8 @@ class CameraPerception:
             return Observation(self._last.objects, arms, self._last.hidden)  # nothing moved: same picture
         if self.under_board and self.hand_look is None:
             return Observation({}, arms, ())  # before the arms can move: nothing seen yet
+        if self.under_board and not self.looks_allowed:
+            return self._without_looking(held, arms)
         started = time.perf_counter()
         self.camera.mirror(sim, set(held))
         if self.under_board:
@@ -157,6 +164,18 @@ class CameraPerception:
                 self.on_first_seen(oid, objects[oid])
         return self._last
 
+    def _without_looking(self, held: dict[str, Arm], arms: dict[Arm, Any]) -> Observation:
+        """What is known without a new picture: the last measurements, and the arm's record of the
+        objects it holds or has handled since."""
+        objects = dict(self.known)
+        for oid in self.known.keys() | held.keys():
+            if oid in held:
+                self.moved_unseen.add(oid)
+            if oid in self.moved_unseen:
+                objects[oid] = self._proprioceptive(oid)
+        hidden = self._last.hidden if self._last is not None else ()
+        return Observation(objects, arms, hidden)
+
     def _hand_views(self) -> tuple[FrameMeasurement, np.ndarray | None]:
         """Both wrist cameras' pictures, measured and merged: per object the view that showed most
         of it, uncut by the image's edge; the table hidden from every view taken."""
@@ -170,6 +189,7 @@ class CameraPerception:
             with self.hand_look(arm) as at_pose:
                 if not at_pose:
                     continue
+                wall, cpu = time.perf_counter(), time.process_time()
                 eye, aim, up = link_view(*self.sim.link_pose(baxter.HAND_CAMERA_LINK[arm.value]))
                 self.camera.look(eye, aim, up, HAND_ROWS, HAND_FOCAL_PIXELS)
                 self.camera.side_view = True
@@ -184,6 +204,8 @@ class CameraPerception:
                         found[oid] = one
                 here = self._hidden_from_camera(frame, m.table_z)
                 hidden = here if hidden is None else hidden & here
+                self.log.picture_s.append(time.perf_counter() - wall)  # the arm's motions left out
+                self.picture_cpu_s.append(time.process_time() - cpu)
         z = sum(table_z) / len(table_z) if table_z else self.scene.table.height
         return FrameMeasurement(z, found), hidden
 
@@ -201,11 +223,18 @@ class CameraPerception:
                                  self.truth.classify(spec, truth.position, truth.orientation, truth.held_by),
                                  truth.held_by)
 
+    def _better(self, m: Measurement, best: Measurement) -> bool:
+        """Whether ``m``'s size should replace ``best``'s: it shows more of the object.  From the
+        side a view that a nearer object cuts shows too narrow a footprint: an uncut one wins."""
+        if self.under_board:
+            return (m.complete, m.top_pixels) > (best.complete, best.top_pixels)
+        return m.top_pixels > best.top_pixels
+
     def _from_measurement(self, m: Measurement, table_z: float) -> ObjectObservation:
         best = self.best.get(m.object_id)
         # A lying object shows a larger "top": its size must not replace the upright one's.
         lying = best is not None and m.height < FALLEN_HEIGHT_RATIO * best.height
-        if best is None or (not lying and m.top_pixels > best.top_pixels):
+        if best is None or (not lying and self._better(m, best)):
             best = self.best[m.object_id] = m
         truth_spec = self.scene.object(m.object_id)
         if m.shape == "box":

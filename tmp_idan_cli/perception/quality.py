@@ -38,6 +38,7 @@ class QualityLog:
     position_mm: list[float] = field(default_factory=list)
     size_mm: list[float] = field(default_factory=list)
     observation_s: list[float] = field(default_factory=list)
+    picture_s: list[float] = field(default_factory=list)  # hand-camera pictures alone (no arm motion)
     seen_at_start: int | None = None
     target_seen_at_start: bool | None = None
     total: int = 0
@@ -59,4 +60,6 @@ class QualityLog:
             "observations": len(self.observation_s),
             "observation_s": round(statistics.median(self.observation_s), 4) if self.observation_s else None,
             "observation_max_s": round(max(self.observation_s), 4) if self.observation_s else None,
+            **({"hand_pictures": len(self.picture_s), "hand_picture_s": round(statistics.median(self.picture_s), 4)}
+               if self.picture_s else {}),
         }

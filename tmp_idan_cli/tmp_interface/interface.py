@@ -98,6 +98,20 @@ class TmpInterface:
         skill = SKILLS.get(task.skill)
         if skill is None:
             return acknowledge(AckStatus.EXECUTION_FAILED, task, Episode(), f"unknown skill {task.skill!r}")
+        if not getattr(self.perception, "hand_look", None):
+            return self._execute(skill, task)
+        # The wrist cameras look after the action, not between its steps (an arm swung away from
+        # a just-released object knocked it over); the look sees what the action changed.
+        self.perception.looks_allowed = False
+        try:
+            ack = self._execute(skill, task)
+        finally:
+            self.perception.looks_allowed = True
+        if ack.executions:
+            self.toolkit.refresh()
+        return ack
+
+    def _execute(self, skill: Any, task: Task) -> Acknowledgement:
         ack = skill(self.toolkit, task)
         # limits.execution_retries: a failed execution (a slipped grasp) is tried again from the
         # new configuration; the acknowledgement then counts every attempt made.
