@@ -28,6 +28,7 @@ TABLE_TOP_BAND = 0.01  # m around the table's declared height: the pixels of its
 MIN_TOP_PIXELS = 12  # an object counts as seen when this much of its top face is in view
 ABOVE_TABLE = 0.005  # m: points lower than this above the table are the table
 OCCLUSION_STEP = 0.01  # m nearer to the camera: a neighbour pixel that hides part of the face
+SIDE_TOP_PERCENTILE = 99.5  # where the search for the top face starts in a side view (95 was 2.4 mm low)
 BASE_TOLERANCE = 0.001  # m: the top face's thickness without noise; 3 mm took in a row of the side wall (+0.8 mm)
 
 
@@ -126,7 +127,8 @@ def _measure_segment(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice]
     solid = own & (z > table_z + ABOVE_TABLE)  # the table removed
     if int(solid.sum()) < MIN_TOP_PIXELS:
         return None
-    top_z = top_height(z[solid], tolerance)
+    # From the side most points are on the sides: the top face is the top percent, not the top 5.
+    top_z = top_height(z[solid], tolerance, start_percentile=SIDE_TOP_PERCENTILE if camera.side_view else 95.0)
     top = solid & (z >= top_z - tolerance)
     if int(top.sum()) < MIN_TOP_PIXELS:
         return None

@@ -78,7 +78,7 @@ def min_area_rectangle(xy: np.ndarray) -> Rectangle:
     return Rectangle(center, size, yaw)
 
 
-def top_height(z: np.ndarray, tolerance: float) -> float:
+def top_height(z: np.ndarray, tolerance: float, start_percentile: float = 95.0) -> float:
     """The height of the highest flat surface among the points, robust to noise and stray pixels.
 
     The top face fills at least a few percent of an object's pixels seen from above; start at the
@@ -86,7 +86,7 @@ def top_height(z: np.ndarray, tolerance: float) -> float:
     """
     import numpy as np
 
-    estimate = float(np.percentile(z, 95))
+    estimate = float(np.percentile(z, start_percentile))
     for _ in range(3):
         near = z[np.abs(z - estimate) <= tolerance]
         if len(near) == 0:
