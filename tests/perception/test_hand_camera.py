@@ -6,16 +6,21 @@ Real parts throughout: the Baxter URDF in PyBullet, OMPL for the look motions, t
 
 from __future__ import annotations
 
+import json
 import math
+from pathlib import Path
 
+from click.testing import CliRunner
 from scene_objects import box, cylinder
 
+from tmp_idan_cli.cli.main import cli
 from tmp_idan_cli.perception.protocol import PerceptionSettings
 from tmp_idan_cli.perception.quality import size_error
 from tmp_idan_cli.robot import baxter
 from tmp_idan_cli.schema.domain import Arm, Place
 from tmp_idan_cli.schema.scenario import Limits, Scene, Table
 from tmp_idan_cli.task_planner.protocol import Task
+from tmp_idan_cli.task_planner.result import PlanStatus
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
 
 # A narrow shelf (the look poses at y = ±0.10), the board 18 cm over its top: the wide box in
@@ -34,6 +39,7 @@ SHELF = Scene(
     seed=3,
 )
 CAMERA = PerceptionSettings(mode="camera")
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_the_hand_cameras_measure_the_objects_under_the_board_and_the_arms_come_back() -> None:
@@ -86,3 +92,20 @@ def test_an_object_behind_the_front_row_is_seen_once_a_pick_and_place_clears_its
         assert size_error(seen.spec, ROW.object("hidden")) < 0.004
         # ids stay with their objects across the observations
         assert math.dist(kb.obj("front_l").position, left_before) < 0.002
+
+
+def test_a_shelf_out_of_the_wrist_cameras_reach_says_so_in_the_run_status(tmp_path: Path) -> None:
+    # the shelf's opening 1.1 m in front of the robot: no arm can hold its camera there
+    path = tmp_path / "far-shelf.yaml"
+    path.write_text(f"domain: {ROOT / 'domains' / 'baxter-clutter.yaml'}\ntarget: a\nperception: camera\n"
+                    "limits: {depth: 1}\ngrasps: [side]\n"
+                    "table: {center: [1.35, 0.0], size: [0.25, 0.40], height: -0.10, ceiling: 0.18}\n"
+                    "objects:\n  - {id: a, shape: cylinder, radius: 0.018, height: 0.10, position: [1.35, 0.0]}\n",
+                    encoding="utf-8")
+    result = CliRunner().invoke(cli, ["plan", str(path), "--json"])
+    assert result.exit_code == 1, result.output
+    report = json.loads(result.output[result.output.index("{"):])
+    assert report["status"] == PlanStatus.TARGET_NOT_SEEN.value
+    assert "the hand cameras never saw the target 'a'" in report["message"]
+    for arm in ("left", "right"):
+        assert f"the {arm} hand camera's look pose in front of the shelf is out of reach" in report["message"]
