@@ -5,6 +5,9 @@ cloud in the base frame, points at the table's height are removed, the top face 
 surface at the highest level, and its outline, intersected with the top face's plane so that depth
 noise does not blur it sideways, is fitted by a circle (cylinders) or a minimum-area rectangle
 (boxes).  Edges where a nearer object cuts the top face off are left out of the circle fit.
+Seen from the side (a wrist camera under a shelf board, the top face edge-on) the footprint is
+fitted to the back-projected points instead: a circle through the cylinder's side, a rectangle
+around the box's sides and top; the height is the top's, as from above.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ TABLE_TOP_BAND = 0.01  # m around the table's declared height: the pixels of its
 MIN_TOP_PIXELS = 12  # an object counts as seen when this much of its top face is in view
 ABOVE_TABLE = 0.005  # m: points lower than this above the table are the table
 OCCLUSION_STEP = 0.01  # m nearer to the camera: a neighbour pixel that hides part of the face
+SIDE_TOP_PERCENTILE = 99.5  # where the search for the top face starts in a side view (95 was 2.4 mm low)
 BASE_TOLERANCE = 0.001  # m: the top face's thickness without noise; 3 mm took in a row of the side wall (+0.8 mm)
 
 
@@ -123,7 +127,8 @@ def _measure_segment(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice]
     solid = own & (z > table_z + ABOVE_TABLE)  # the table removed
     if int(solid.sum()) < MIN_TOP_PIXELS:
         return None
-    top_z = top_height(z[solid], tolerance)
+    # From the side most points are on the sides: the top face is the top percent, not the top 5.
+    top_z = top_height(z[solid], tolerance, start_percentile=SIDE_TOP_PERCENTILE if camera.side_view else 95.0)
     top = solid & (z >= top_z - tolerance)
     if int(top.sum()) < MIN_TOP_PIXELS:
         return None
@@ -133,6 +138,8 @@ def _measure_segment(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice]
         t = (top_z - camera.eye[2]) / r[:, 2]
         return camera.eye[:2] + r[:, :2] * t[:, None]
 
+    if camera.side_view:
+        return _measure_from_the_side(camera, frame, crop, own, solid, top, z, oid, shape, top_z, table_z, tolerance)
     outline = _neighbours_outside(top)
     outline_xy = on_plane(outline)
     cut = _occluded_edges(outline, own, depth)
@@ -149,3 +156,28 @@ def _measure_segment(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice]
     rect = min_area_rectangle(outline_xy)
     return Measurement(oid, shape, rect.center, height, size=rect.size,
                        yaw=rect.yaw, top_pixels=int(top.sum()), complete=complete, at_border=at_border)
+
+
+def _measure_from_the_side(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice], own: np.ndarray,
+                           solid: np.ndarray, top: np.ndarray, z: np.ndarray, oid: str, shape: str,
+                           top_z: float, table_z: float, tolerance: float) -> Measurement | None:
+    """A nearly horizontal view (a hand camera under a shelf board): the top face is seen edge-on,
+    so the footprint comes from the point cloud of the sides, which the view shows square on."""
+    import numpy as np
+
+    depth = frame.depth[crop]
+    points = camera.eye + camera.rays[crop] * depth[..., None]
+    sides = solid & (z < top_z - tolerance)
+    cut = _occluded_edges(_neighbours_outside(own), own, depth)
+    at_border = bool(own[0].any() or own[-1].any() or own[:, 0].any() or own[:, -1].any())
+    complete = not cut.any() and not at_border
+    if int(sides.sum()) < MIN_TOP_PIXELS:
+        return None
+    height = top_z - table_z
+    if shape == "cylinder":
+        circle = fit_circle(points[sides][:, :2])
+        return Measurement(oid, shape, circle.center, height, radius=circle.radius,
+                           top_pixels=int(sides.sum()), complete=complete, at_border=at_border)
+    rect = min_area_rectangle(points[solid][:, :2])
+    return Measurement(oid, shape, rect.center, height, size=rect.size, yaw=rect.yaw,
+                       top_pixels=int(sides.sum()), complete=complete, at_border=at_border)

@@ -19,6 +19,7 @@ from tmp_idan_cli.knowledge.blocking import BlockingRelation, complete, exhausti
 from tmp_idan_cli.tmp_interface.grasp_blockers import GraspBlockerCache
 from tmp_idan_cli.tmp_interface.grasps import PRESHAPE_CHECK_MARGIN, GraspAccess, finger_preshape, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge, joint_distance
+from tmp_idan_cli.tmp_interface.look import HandLook
 from tmp_idan_cli.tmp_interface.pick import GraspPlan, grasp_plans
 from tmp_idan_cli.tmp_interface.skills import SKILLS
 from tmp_idan_cli.world.ik import solve_ik
@@ -61,6 +62,12 @@ class TmpInterface:
             self.knowledge = KnowledgeBase(self.perception, self.scene.target, reach_test=self._reach_test)
             self.toolkit = MotionToolkit(self.world, self.sim, self.knowledge, planner=planner,
                                          limits=self.scene.limits, seed=self.scene.seed, cancel=cancel)
+            if getattr(self.perception, "under_board", False):
+                # Under a shelf board perception looks with the wrist cameras: the arms must move.
+                look = HandLook(self.toolkit)
+                self.perception.hand_look = look
+                self.perception.look_problems = lambda: list(look.why.values())
+                self.knowledge.refresh()
             self.knowledge.sync(self.world)
         except BaseException:
             self.close()
@@ -91,6 +98,20 @@ class TmpInterface:
         skill = SKILLS.get(task.skill)
         if skill is None:
             return acknowledge(AckStatus.EXECUTION_FAILED, task, Episode(), f"unknown skill {task.skill!r}")
+        if not getattr(self.perception, "hand_look", None):
+            return self._execute(skill, task)
+        # The wrist cameras look after the action, not between its steps (an arm swung away from
+        # a just-released object knocked it over); the look sees what the action changed.
+        self.perception.looks_allowed = False
+        try:
+            ack = self._execute(skill, task)
+        finally:
+            self.perception.looks_allowed = True
+        if ack.executions:
+            self.toolkit.refresh()
+        return ack
+
+    def _execute(self, skill: Any, task: Task) -> Acknowledgement:
         ack = skill(self.toolkit, task)
         # limits.execution_retries: a failed execution (a slipped grasp) is tried again from the
         # new configuration; the acknowledgement then counts every attempt made.
