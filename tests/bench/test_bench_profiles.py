@@ -9,9 +9,10 @@ from tmp_idan_cli.bench.store import row_key
 
 def test_the_default_profile_is_the_papers_clutter() -> None:
     axes = PROFILES[DEFAULT_PROFILE]
-    assert (DEFAULT_PROFILE, axes.layout, axes.grasps, axes.idle_retries) == ("paper-like", None, ("side",), 3)
+    assert (DEFAULT_PROFILE, axes.layout, axes.grasps, axes.idle_retries) == ("paper-like", "columns", ("side",), 3)
     assert PROFILES["scatter"] == SceneAxes() and SceneAxes().label == ""  # old rows stay resumable
     assert scene_axes("scatter", grasps=("side",)).label == "grasps=side"
+    assert scene_axes("paper-like").label == "layout=columns grasps=side idle_retries=3"
     assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side idle_retries=3"
     assert scene_axes("paper-like", layout="packed", grasps=("top", "side"), idle_retries=0).label == (
         "layout=packed grasps=top+side idle_retries=0")

@@ -91,3 +91,29 @@ def test_scatter_ignores_the_lattice_default_gap_and_keeps_its_clearance() -> No
     target = next(o for o in generated.objects if o.id == generated.target)
     (x0, x1), (y0, y1) = usable_area(DEFAULT_TABLE)
     assert target.position == ((x0 + x1) / 2, (y0 + y1) / 2)
+
+
+@pytest.mark.parametrize("count", (4, 20, 64))
+def test_columns_put_the_target_at_the_back_with_finger_wide_lanes(count: int) -> None:
+    spec = Clutter(count=count, layout=Layout.COLUMNS)
+    first = generate_clutter(spec, 7, DEFAULT_TABLE)
+    assert first == generate_clutter(spec, 7, DEFAULT_TABLE) and len(first.objects) == count
+    xs, ys = usable_area(DEFAULT_TABLE)
+    assert all(inside(footprint(o), xs, ys) for o in first.objects)
+    target = next(o for o in first.objects if o.id == first.target)
+    # the target in the back row: nothing stands behind it
+    assert all(o.position[0] <= target.position[0] + 0.005 for o in first.objects)
+    in_front = [o for o in first.objects if o is not target and abs(o.position[1] - target.position[1]) < 0.01]
+    assert len(in_front) >= {4: 1, 20: 3, 64: 5}[count]  # more objects, more of them in front of the target
+    # beside one another, objects stand a lane apart (a finger fits); behind one another, the clearance
+    for a in first.objects:
+        for b in first.objects:
+            if a is not b and abs(a.position[0] - b.position[0]) < 0.01:
+                assert gap(footprint(a), footprint(b)) >= 0.035 - 0.007
+            elif a is not b:
+                assert gap(footprint(a), footprint(b)) >= spec.clearance - 0.007
+
+
+def test_columns_refuse_a_count_the_table_cannot_hold() -> None:
+    with pytest.raises(TableFull):
+        generate_clutter(Clutter(count=150, layout=Layout.COLUMNS), 1, DEFAULT_TABLE)

@@ -1,12 +1,16 @@
 """Benchmarks: the sweep's scene profiles — which tables the runs retrieve their targets from.
 
-``paper-like`` approaches the paper's degree of clutter: its object counts, 3 runs each, the
-shipped ``clutter-N.yaml`` tables (objects gathered around the target) with side grasps only, as
-the authors' system grasps (one horizontal approach per arm, like ``side-only-64``); it is the
-default.  ``scatter`` is the same tables with top and side grasps, which block the target far
-less.  A packed lattice with side grasps is no profile: a side grasp needs about 25 mm free on
-both sides, so on 8-12 mm gaps no pick frees anything (8 objects: d = 100, nothing moved, 260 s).
-``--layout`` and ``--grasps`` override a profile's axes.
+``paper-like`` approaches the paper's degree of clutter: its object counts, 3 runs each, side
+grasps only, as the authors' system grasps (one horizontal approach per arm, like ``side-only-64``),
+on ``columns`` tables (``schema/clutter_columns.py``): the target in the back row, the others in
+columns in front of it and beside it, finger-wide lanes between the columns, so the objects in
+front can be taken from the front and the target after them; the more objects, the more stand in
+front (exhaustive minimum, 3 seeds each: 0 at 4 objects, 1 at 8; ``fewest`` plans 5 at 30, 12 at
+64).  It is the default.  On the shipped ``clutter-N.yaml`` scatter tables (1 cm between
+neighbours all round) side grasps free nothing: no set of picks frees the target in 12 of 12
+scenes of 6-10 objects, and at 8 objects often no hand reaches even the target.  ``scatter`` is
+those tables with top and side grasps, which block the target far less.  ``--layout`` and
+``--grasps`` override a profile's axes.
 
 ``idle_retries`` bounds the graphs grown again on a table where the last one found no feasible
 state (the scenario's ``limits.idle_retries``).  The shipped files leave it unbounded (the paper's
@@ -41,7 +45,7 @@ class SceneAxes:
 
 
 PROFILES: dict[str, SceneAxes] = {
-    "paper-like": SceneAxes(grasps=("side",), idle_retries=3),
+    "paper-like": SceneAxes(layout="columns", grasps=("side",), idle_retries=3),
     "scatter": SceneAxes(),
 }
 DEFAULT_PROFILE = "paper-like"

@@ -13,6 +13,7 @@ import math
 import random
 from typing import Callable
 
+from tmp_idan_cli.schema.clutter_columns import columns
 from tmp_idan_cli.schema.clutter_lattices import packed, rings, rows
 from tmp_idan_cli.schema.clutter_shapes import (
     PALETTE,
@@ -84,7 +85,7 @@ def scatter(spec: Clutter, rng: random.Random, table: Region, target: str | None
 
 Generator = Callable[[Clutter, random.Random, Region, "str | None"], GeneratedClutter]
 LAYOUTS: dict[Layout, Generator] = {Layout.SCATTER: scatter, Layout.PACKED: packed, Layout.RINGS: rings,
-                                    Layout.ROWS: rows}
+                                    Layout.ROWS: rows, Layout.COLUMNS: columns}
 
 
 def generate_clutter(spec: Clutter, seed: int, table: Region, target: str | None = None) -> GeneratedClutter:

@@ -139,6 +139,7 @@ class Layout(str, Enum):
     PACKED = "packed"  # a hexagonal lattice grown outward from the target
     RINGS = "rings"  # ring k of 6k objects around the target, gaps widening outward
     ROWS = "rows"  # rows filling the table from the back
+    COLUMNS = "columns"  # columns with finger-wide lanes, the target in the back row
 
 
 class TargetPlacement(str, Enum):
@@ -299,7 +300,8 @@ class Clutter(_Frozen):
     spread: AreaSide | None = Field(0.06, description="radius around the target the others are drawn "
                                     "within, m (0..4, widening as it fills); null: the whole table")
     layout: Layout = Field(default=Layout.SCATTER, description="scatter (random, around the target), "
-                           "packed (hexagonal lattice), rings (6k objects in ring k) or rows (from the back)")
+                           "packed (hexagonal lattice), rings (6k objects in ring k), rows (from the back) "
+                           "or columns (the target at the back, lanes between columns)")
     gap: tuple[Annotated[float, Field(strict=True, ge=OVERLAP_CLEARANCE, le=0.2, allow_inf_nan=False)],
                Annotated[float, Field(strict=True, ge=OVERLAP_CLEARANCE, le=0.2, allow_inf_nan=False)]] | None = Field(
         default=None, description="[min, max] surface gap between neighbours in the packed, rings and rows "

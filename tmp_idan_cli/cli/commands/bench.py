@@ -96,8 +96,8 @@ class _Progress:
               callback=_selections, help="Object choice (as plan's --selection), 'both' (paper and blockers) or "
               "'all' to compare them on the same scenarios.")
 @click.option("--profile", type=click.Choice(list(PROFILES)), default=DEFAULT_PROFILE, show_default=True,
-              help="The tables: paper-like (the clutter-N.yaml tables, side grasps only: the paper's setting) or "
-              "scatter (the same tables, top and side grasps).")
+              help="The tables: paper-like (columns layout, the target at the back, side grasps only: the paper's "
+              "setting) or scatter (the clutter-N.yaml tables, top and side grasps).")
 @click.option("--layout", type=click.Choice(LAYOUTS), help="Override the profile's clutter layout.")
 @click.option("--grasps", callback=_grasps, help="Override the profile's grasp kinds, e.g. side or top,side.")
 @click.option("--idle-retries", type=click.IntRange(0, 10_000),
