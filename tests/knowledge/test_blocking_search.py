@@ -145,8 +145,22 @@ def test_a_trap_proves_picks_cannot_free_the_target_without_asking_the_costly() 
     assert fewest_removal("t", blockers_of, TRAPPED, cost_of=COSTS.__getitem__) == ["a", "b", "c"]  # pushes then
     assert sorted(set(asked)) == ["a", "d", "t"]
     blockers_of, asked = _source(TRAPPED)
-    fewest_removal("t", blockers_of, TRAPPED)  # without costs, names decide: b is asked before the trap closes
-    assert "b" in asked
+    fewest_removal("t", blockers_of, TRAPPED)  # without costs too: a's one blocker d comes before b and c
+    assert sorted(set(asked)) == ["a", "d", "t"]
+
+
+def test_after_a_first_answer_a_bounded_search_asks_only_so_many_more() -> None:
+    # t's first grasp (fewest new objects: a) leads through a chain of 4; its second needs b and c,
+    # whose own grasps are free: the minimum is 2, found only by asking about b and c too.
+    rel = {"t": [{"a"}, {"b", "c"}], "a": [{"a1"}], "a1": [{"a2"}], "a2": [{"a3"}], "a3": [set()],
+           "b": [set()], "c": [set()]}
+    blockers_of, asked = _source(rel)
+    assert fewest_removal("t", blockers_of, rel, extra_asks=0) == ["a3", "a2", "a1", "a"]
+    assert "b" not in asked and "c" not in asked
+    blockers_of, asked = _source(rel)
+    assert fewest_removal("t", blockers_of, rel, extra_asks=2) == ["b", "c"]
+    blockers_of, _ = _source(rel)
+    assert fewest_removal("t", blockers_of, rel) == ["b", "c"]
 
 
 def test_a_blocking_cycle_is_a_trap() -> None:

@@ -88,7 +88,8 @@ def complete(target: str, blockers_of: GraspBlockers, on_table: Iterable[str]) -
 
 
 def fewest_removal(target: str, blockers_of: GraspBlockers, on_table: Iterable[str],
-                   max_nodes: int = MAX_SEARCH_NODES, cost_of: QueryCost | None = None) -> list[str] | None:
+                   max_nodes: int = MAX_SEARCH_NODES, cost_of: QueryCost | None = None,
+                   extra_asks: int | None = None) -> list[str] | None:
     """The shortest removal sequence by picks (``_fewest``).  If none exists (the blockers of the
     target block each other in a cycle, or need the target gone), every object is taken to be
     pushable aside with nothing in its way (pushes are the domain's other way, on a packed table the
@@ -98,7 +99,13 @@ def fewest_removal(target: str, blockers_of: GraspBlockers, on_table: Iterable[s
     (``_picks_cannot_free``, cheapest objects asked first, ``cost_of``: what asking the geometry
     about an object costs, 0 once cached): on a packed table with side grasps that is the common
     case, and the search for the shortest sequence would otherwise ask about every object near the
-    target to find that nothing works."""
+    target to find that nothing works.
+
+    ``extra_asks`` bounds the objects the search for a shorter sequence may ask about once it has
+    one (``None``: no bound, the exact minimum): asking the geometry about an object costs IK of
+    every grasp, and on a 64-object table the branches shorter than the first answer pass through
+    dozens of objects.  With a bound the answer is still a removal order that frees the target,
+    maybe longer than the minimum."""
     known: dict[str, tuple[frozenset[str], ...]] = {}
     table = frozenset(on_table)
 
@@ -107,12 +114,32 @@ def fewest_removal(target: str, blockers_of: GraspBlockers, on_table: Iterable[s
             known[o] = _useful(o, target, blockers_of(o), table)
         return known[o]
 
-    by_picks = None if _picks_cannot_free(target, grasps, cost_of) else _fewest(target, grasps, max_nodes, pushes=False)
+    if _picks_cannot_free(target, grasps, cost_of):
+        by_picks = None
+    else:
+        by_picks = _fewest(target, grasps, max_nodes, pushes=False,
+                           may_ask=None if extra_asks is None else _AskBudget(known, extra_asks))
     return by_picks if by_picks is not None else _fewest(target, grasps, max_nodes, pushes=True)
 
 
+class _AskBudget:
+    """Whether the search may ask about one more object: always until it has an answer, then
+    ``extra`` more times (objects already known are free)."""
+
+    def __init__(self, known: Mapping[str, object], extra: int):
+        self.known, self.left, self.answered = known, extra, False
+
+    def __call__(self, o: str) -> bool:
+        if o in self.known or not self.answered:
+            return True
+        if self.left > 0:
+            self.left -= 1
+            return True
+        return False
+
+
 def _fewest(target: str, useful_grasps: Callable[[str], tuple[frozenset[str], ...]], max_nodes: int,
-            pushes: bool) -> list[str] | None:
+            pushes: bool, may_ask: _AskBudget | None = None) -> list[str] | None:
     """The objects to remove, in a feasible order, on a shortest sequence that frees the target.
 
     ``[]``: the target is free now; ``None``: no set found frees it.  A branch-and-bound search:
@@ -122,7 +149,7 @@ def _fewest(target: str, useful_grasps: Callable[[str], tuple[frozenset[str], ..
     and branches no smaller than the best so far are cut.  Only objects on a tried branch are asked
     about.  Past ``max_nodes`` the best found so far is returned (then maybe above the minimum).
     A branch through an object known to have no grasp left is cut before it is entered (it holds
-    no answer, so no answer changes).
+    no answer, so no answer changes); so is one through an object ``may_ask`` refuses to ask about.
     """
     known: dict[str, tuple[frozenset[str], ...]] = {}
 
@@ -144,8 +171,12 @@ def _fewest(target: str, useful_grasps: Callable[[str], tuple[frozenset[str], ..
             order = BlockingRelation(target, known).removal_order(chosen)
             if order is not None and (best is None or len(order) < len(best)):
                 best = order
+                if may_ask is not None:
+                    may_ask.answered = True
             return
         x, rest = pending[0], pending[1:]
+        if may_ask is not None and x not in known and not may_ask(x):
+            return
         options = grasps(x)
         if any(s <= chosen for s in options):  # already cleared by what is chosen
             search(chosen, rest)
@@ -182,14 +213,15 @@ def _picks_cannot_free(target: str, useful_grasps: Callable[[str], tuple[frozens
     order = 0
     first_seen: dict[str, int] = {target: 0}
 
-    def cost(o: str) -> tuple[float, int, str]:
-        return (cost_of(o) if cost_of is not None else 0.0, first_seen[o], o)
+    def cost(o: str, rank: Mapping[str, int]) -> tuple[int, float, int, str]:
+        return (rank.get(o, 0), cost_of(o) if cost_of is not None else 0.0, first_seen[o], o)
 
     while len(grasps) < MAX_PROOF_QUERIES:
         waiting = [o for o in first_seen if o not in grasps]
         if not waiting:
             break
-        o = min(waiting, key=cost)
+        rank = _branch_rank(grasps, pickable)
+        o = min(waiting, key=lambda w: cost(w, rank))
         grasps[o] = useful_grasps(o)
         _grow_pickable(grasps, pickable)
         if target in pickable:
@@ -202,6 +234,24 @@ def _picks_cannot_free(target: str, useful_grasps: Callable[[str], tuple[frozens
                 order += 1
                 first_seen[x] = order
     return False
+
+
+def _branch_rank(grasps: Mapping[str, tuple[frozenset[str], ...]], pickable: set[str]) -> dict[str, int]:
+    """Object → the fewest objects not yet known pickable on a grasp it is in the way of.
+
+    The proof asks along the most promising grasps first, depth first: asking every object in the
+    way of every grasp, level by level, asked 50 of 64 objects on a columns table before the
+    target was known pickable (16 s of IK), where the grasps with the fewest blockers needed 13.
+    """
+    rank: dict[str, int] = {}
+    for y, sets in grasps.items():
+        if y in pickable:
+            continue
+        for s in sets:
+            size = len(s - pickable)
+            for x in s:
+                rank[x] = min(rank.get(x, size), size)
+    return rank
 
 
 def _grow_pickable(grasps: Mapping[str, tuple[frozenset[str], ...]], pickable: set[str]) -> None:

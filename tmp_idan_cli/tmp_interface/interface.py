@@ -27,6 +27,10 @@ from tmp_idan_cli.world.simulation import Simulation
 
 
 BLOCKER_GRASPS_PER_ARM = 8  # grasps scored per arm when looking for what obstructs the target
+# objects the fewest search may ask the geometry about once it has a first sequence: each costs the
+# IK of all its grasps (0.3 s CPU at load), and the shorter branches of a 64-object columns table
+# pass through dozens of them (the exact search at small counts is the exhaustive reference)
+FEWEST_EXTRA_ASKS = 4
 
 
 def _gui_window() -> Callable[[Simulation], Any]:
@@ -131,7 +135,8 @@ class TmpInterface:
         on_table = cache.begin()
         if self._fewest_cache is not None and self._fewest_cache[0] == cache.configuration:
             return list(self._fewest_cache[1])  # asked again on the same scene: not a decision
-        order = fewest_removal(target, cache.blockers_of, on_table, cost_of=cache.query_cost) if target in on_table else None
+        order = fewest_removal(target, cache.blockers_of, on_table, cost_of=cache.query_cost,
+                               extra_asks=FEWEST_EXTRA_ASKS) if target in on_table else None
         answer = [] if order is None else [*order, target]
         self._fewest_cache = (cache.configuration, answer)
         self.decisions_s.append(time.perf_counter() - started)
