@@ -129,7 +129,7 @@ def plan_scenario(
         result = target_not_seen(result, tmpi.perception)
         scene = final_scene(tmpi.truth, scenario.target)
         perception = tmpi.perception.quality()
-        decisions = tuple(tmpi.decisions_s)
+        decisions, decisions_cpu = tuple(tmpi.decisions_s), tuple(tmpi.decisions_cpu_s)
         for watcher in watchers:
             watcher.finish(result.solved)
     return RunReport(
@@ -143,6 +143,7 @@ def plan_scenario(
         wall_s=time.perf_counter() - started,
         perception=perception,
         decisions_s=decisions,
+        decisions_cpu_s=decisions_cpu,
     )
 
 

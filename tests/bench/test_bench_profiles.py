@@ -42,7 +42,7 @@ def test_the_selections_table_sets_each_selection_beside_the_minimum_and_the_pap
         return {"objects": 8, "run": run, "selection": selection, "status": "solved", "solved": True, "d": moved + 1,
                 "objects_rearranged": moved, "objects_pushed": 0, "minimum": minimum,
                 "from_minimum": None if minimum is None else moved - minimum, "decision_median_s": decision,
-                "decision_max_s": decision}
+                "decision_max_s": decision, "decision_cpu_first_s": decision, "cpu_s": 10.0 * run}
 
     rows = [row("paper", 0, 4, 1, None), row("paper", 1, 2, 1, None),
             row("fewest", 0, 1, 1, 0.2), row("fewest", 1, 2, None, 0.4)]
@@ -53,3 +53,5 @@ def test_the_selections_table_sets_each_selection_beside_the_minimum_and_the_pap
     assert lines["paper"]["re-arranged (paper)"] != ""  # Table II has 8 objects
     assert lines["fewest"]["from minimum"] == "0.00" and lines["fewest"]["within one of minimum"] == "1/1"
     assert lines["fewest"]["decision median (s)"] == "0.300" and lines["paper"]["decision median (s)"] == ""
+    assert lines["fewest"]["cold decision CPU (s)"] == "0.300" and lines["paper"]["cold decision CPU (s)"] == ""
+    assert lines["fewest"]["run CPU (s)"] == "5.0"

@@ -3,7 +3,8 @@
 One line per object count and selection: runs, solved, d, objects re-arranged and pushed (means),
 the paper's re-arranged column, the distance from the exhaustive minimum where it was computed
 (scenes of at most ``MINIMUM_MAX_OBJECTS`` objects), the share of runs within one object of it,
-and the selection queries' median time (the knowledge base's, reported apart from TP).
+the selection queries' median time (the knowledge base's, reported apart from TP), the first
+(cold) decision's CPU time and the mean run's CPU time (load-independent, unlike wall times).
 """
 
 from __future__ import annotations
@@ -14,7 +15,8 @@ from tmp_idan_cli.bench import summary as s
 from tmp_idan_cli.bench.paper import TABLE_II
 
 HEADER = ["objects", "selection", "runs", "solved", "d", "re-arranged", "pushed", "re-arranged (paper)",
-          "from minimum", "within one of minimum", "decision median (s)", "decision max (s)"]
+          "from minimum", "within one of minimum", "decision median (s)", "decision max (s)",
+          "cold decision CPU (s)", "run CPU (s)"]
 
 
 def comparison_data(rows: Iterable[dict[str, Any]]) -> tuple[list[str], list[list[str]]]:
@@ -33,6 +35,7 @@ def comparison_data(rows: Iterable[dict[str, Any]]) -> tuple[list[str], list[lis
                 _f(s.mean(s.column(measured, "from_minimum"))),
                 f"{within}/{len(measured)}" if measured else "",
                 _f(s.median(s.column(good, "decision_median_s")), 3), _f(max(s.column(good, "decision_max_s"), default=None), 3),
+                _f(s.median(s.column(good, "decision_cpu_first_s")), 3), _f(s.mean(s.column(g, "cpu_s")), 1),
             ])
     return HEADER, body
 

@@ -40,7 +40,8 @@ CSV_COLUMNS: tuple[str, ...] = (
     "pddl_geometry_s", "perception", "perception_position_error_median_mm", "perception_position_error_max_mm",
     "perception_size_error_median_mm", "perception_size_error_max_mm", "perception_seen_at_start",
     "perception_observation_s", "scene", "objects_pushed", "minimum", "from_minimum", "decisions",
-    "decision_median_s", "decision_max_s", "error",
+    "decision_median_s", "decision_max_s", "error", "cpu_s", "decision_cpu_first_s", "decision_cpu_median_s",
+    "decision_cpu_max_s",
 )
 
 # fields that measure time or memory: they differ between two runs of the same seed by nature

@@ -27,7 +27,7 @@ def peak_rss_mb() -> float:
 
 def execute_run(spec: RunSpec) -> dict[str, Any]:
     """One row of the sweep; a run that raises becomes a row with ``status: error`` and the reason."""
-    started = time.perf_counter()
+    started, started_cpu = time.perf_counter(), time.process_time()
     row: dict[str, Any] = {"objects": spec.objects, "run": spec.run, "seed": spec.seed, "selection": spec.selection,
                            "perception": spec.perception, "faults": faults_label(dict(spec.faults)),
                            "scene": spec.axes.label}
@@ -48,6 +48,7 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
             row.update(pddl_status=f"error: {type(error).__name__}: {error}",
                        pddl_traceback=traceback.format_exc(limit=6))
     row["wall_s"] = time.perf_counter() - started
+    row["cpu_s"] = time.process_time() - started_cpu  # load-independent, unlike wall_s
     return row
 
 
@@ -96,6 +97,10 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
         "decisions": len(report.decisions_s),
         "decision_median_s": statistics.median(report.decisions_s) if report.decisions_s else None,
         "decision_max_s": max(report.decisions_s, default=None),
+        # CPU time: the first decision is the cold one (IK of every object it asks about)
+        "decision_cpu_first_s": report.decisions_cpu_s[0] if report.decisions_cpu_s else None,
+        "decision_cpu_median_s": statistics.median(report.decisions_cpu_s) if report.decisions_cpu_s else None,
+        "decision_cpu_max_s": max(report.decisions_cpu_s, default=None),
         **perception_columns(report.perception),
         "graphs": [
             {"engine_s": g.engine_s, "search_s": g.search_s, "geometry_s": g.geometry_s, "attempts": g.attempts,

@@ -74,6 +74,7 @@ class TmpInterface:
         # Each fewest decision's time, for the bench: one per configuration of the table (the engine
         # asks again before every choice; on an unchanged table that is a look-up, not a decision).
         self.decisions_s: list[float] = []
+        self.decisions_cpu_s: list[float] = []  # the same decisions' CPU time, which load does not inflate
         self._fewest_cache: tuple[tuple[object, ...], list[str]] | None = None
 
     def __enter__(self) -> TmpInterface:
@@ -130,7 +131,7 @@ class TmpInterface:
         """The ``fewest`` selection's source: the objects to move, in order, on a shortest sequence
         that frees the target, then the target; empty when the target is not on the table or when
         nothing known frees it (the domain's costs decide then)."""
-        started = time.perf_counter()
+        started, started_cpu = time.perf_counter(), time.process_time()
         target, cache = self.scene.target, self.grasp_blockers
         on_table = cache.begin()
         if self._fewest_cache is not None and self._fewest_cache[0] == cache.configuration:
@@ -140,6 +141,7 @@ class TmpInterface:
         answer = [] if order is None else [*order, target]
         self._fewest_cache = (cache.configuration, answer)
         self.decisions_s.append(time.perf_counter() - started)
+        self.decisions_cpu_s.append(time.process_time() - started_cpu)
         return list(answer)
 
     def fewest_objects(self) -> int | None:

@@ -57,6 +57,8 @@ class RunReport:
     wall_s: float = 0.0
     perception: dict[str, Any] | None = None  # which perception ran and, for the camera, its measured quality
     decisions_s: Sequence[float] = ()  # each selection query's time (blockers, fewest), for the bench
+    # the same queries' CPU time (process_time): on a loaded machine wall time is 3-8x inflated
+    decisions_cpu_s: Sequence[float] = ()
 
     @property
     def rearranged(self) -> list[str]:
