@@ -10,12 +10,13 @@ from tmp_idan_cli.bench.store import row_key
 def test_the_default_profile_is_the_papers_clutter() -> None:
     axes = PROFILES[DEFAULT_PROFILE]
     assert (DEFAULT_PROFILE, axes.layout, axes.grasps, axes.idle_retries) == ("paper-like", "columns", ("side",), 3)
+    assert axes.cpu_cap_s == 240.0 and scene_axes("paper-like", cpu_cap_s=0).cpu_cap_s is None
     assert PROFILES["scatter"] == SceneAxes() and SceneAxes().label == ""  # old rows stay resumable
     assert scene_axes("scatter", grasps=("side",)).label == "grasps=side"
-    assert scene_axes("paper-like").label == "layout=columns grasps=side idle_retries=3"
-    assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side idle_retries=3"
+    assert scene_axes("paper-like").label == "layout=columns grasps=side idle_retries=3 cpu_cap=240"
+    assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side idle_retries=3 cpu_cap=240"
     assert scene_axes("paper-like", layout="packed", grasps=("top", "side"), idle_retries=0).label == (
-        "layout=packed grasps=top+side idle_retries=0")
+        "layout=packed grasps=top+side idle_retries=0 cpu_cap=240")
 
 
 def test_the_axes_reach_the_scenario_and_the_key() -> None:
@@ -55,3 +56,15 @@ def test_the_selections_table_sets_each_selection_beside_the_minimum_and_the_pap
     assert lines["fewest"]["decision median (s)"] == "0.300" and lines["paper"]["decision median (s)"] == ""
     assert lines["fewest"]["cold decision CPU (s)"] == "0.300" and lines["paper"]["cold decision CPU (s)"] == ""
     assert lines["fewest"]["run CPU (s)"] == "5.0"
+
+
+def test_a_run_past_its_cpu_cap_is_recorded_as_capped() -> None:
+    # real PyBullet and OMPL on 4 objects; loading the world alone takes more than 0.05 s of CPU
+    from tmp_idan_cli.bench.worker import execute_run
+
+    import dataclasses
+
+    spec, = sweep_runs((4,), 1, 0, ("paper",), pddl=False, axes=SceneAxes(cpu_cap_s=0.05))
+    row = execute_run(dataclasses.replace(spec, minimum=False))
+    assert row["status"] == "cpu_cap" and not row["solved"] and row["cpu_s"] > 0.05
+    assert "cpu_cap=0.05" in row["scene"]

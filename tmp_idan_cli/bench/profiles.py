@@ -34,18 +34,25 @@ class SceneAxes:
     layout: str | None = None
     grasps: tuple[str, ...] | None = None
     idle_retries: int | None = None
+    # CPU seconds one run may take before it is stopped and recorded as ``cpu_cap`` (None: unbounded)
+    cpu_cap_s: float | None = None
 
     @property
     def label(self) -> str:
         """Part of a row's key: empty for the shipped tables (rows from before the axes existed)."""
         parts = ([f"layout={self.layout}"] if self.layout else []) + (
             [f"grasps={'+'.join(self.grasps)}"] if self.grasps else []) + (
-            [f"idle_retries={self.idle_retries}"] if self.idle_retries is not None else [])
+            [f"idle_retries={self.idle_retries}"] if self.idle_retries is not None else []) + (
+            [f"cpu_cap={self.cpu_cap_s:g}"] if self.cpu_cap_s is not None else [])
         return " ".join(parts)
 
 
+# 72 runs (3 selections x 24) on 2 workers in 45 min leave 75 s of wall time a run on average; the
+# small scenes take 5-35 s, so a deep one may take a few minutes of CPU, not the hour it would
+PAPER_LIKE_CPU_CAP_S = 240.0
+
 PROFILES: dict[str, SceneAxes] = {
-    "paper-like": SceneAxes(layout="columns", grasps=("side",), idle_retries=3),
+    "paper-like": SceneAxes(layout="columns", grasps=("side",), idle_retries=3, cpu_cap_s=PAPER_LIKE_CPU_CAP_S),
     "scatter": SceneAxes(),
 }
 DEFAULT_PROFILE = "paper-like"
@@ -57,7 +64,8 @@ MINIMUM_MAX_OBJECTS = 10
 
 
 def scene_axes(profile: str, layout: str | None = None, grasps: tuple[str, ...] | None = None,
-               idle_retries: int | None = None) -> SceneAxes:
+               idle_retries: int | None = None, cpu_cap_s: float | None = None) -> SceneAxes:
     base = PROFILES[profile]
     return SceneAxes(layout or base.layout, grasps or base.grasps,
-                     base.idle_retries if idle_retries is None else idle_retries)
+                     base.idle_retries if idle_retries is None else idle_retries,
+                     base.cpu_cap_s if cpu_cap_s is None else (cpu_cap_s or None))

@@ -60,17 +60,20 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
     with geometry_timed(timeline):
         options = PlanOptions(selection=spec.selection, perception=spec.perception,
                               faults=dict(spec.faults) or None)
-        report = plan_scenario(loaded, options, observer=timeline)
+        over_cap = _cpu_cap(spec.axes.cpu_cap_s)
+        report = plan_scenario(loaded, options, observer=timeline, cancel=over_cap)
     r, c = report.result, report.result.counts
     graphs = timeline.per_graph()
     search = [g.search_s for g in graphs]
     engine = [g.engine_s for g in graphs]
     d = r.depth
     final = report.final_scene
+    capped = r.status.value == "interrupted" and over_cap is not None and over_cap()
     return {
         "target": r.target,
         "solved": r.solved,
-        "status": r.status.value,
+        # a run stopped by the profile's CPU cap is its own status, not an interruption by the user
+        "status": "cpu_cap" if capped else r.status.value,
         "d": d,
         "objects_rearranged": len(report.rearranged),
         "rearranged": report.rearranged,
@@ -108,6 +111,14 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
             for g in graphs
         ],
     }
+
+
+def _cpu_cap(cap_s: float | None):  # type: ignore[no-untyped-def]
+    """A ``cancel`` callable true once this process has used ``cap_s`` of CPU since now (None: never)."""
+    if cap_s is None:
+        return None
+    started = time.process_time()
+    return lambda: time.process_time() - started > cap_s
 
 
 def _minimum(spec: RunSpec) -> dict[str, Any]:

@@ -103,6 +103,9 @@ class _Progress:
 @click.option("--idle-retries", type=click.IntRange(0, 10_000),
               help="Override the profile's bound on graphs grown again on a table where the last found no "
               "feasible state (paper-like: 3; scatter: the files' own, unbounded).")
+@click.option("--cpu-cap", "cpu_cap_s", type=click.FloatRange(0, 1e6),
+              help="Override the profile's CPU seconds per run, past which a run stops as cpu_cap "
+              "(paper-like: 240; scatter: none; 0: none).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), default="bench-out", callback=_reject_empty,
               show_default=True, help="Directory for runs.csv, runs.json and the plots; a re-run resumes it.")
 @click.option("--pddl/--no-pddl", default=True, show_default=True,
@@ -120,7 +123,8 @@ class _Progress:
 @click.option("--faults", type=FaultsParam(), help="Inject failures in every run, e.g. grasp_miss=0.3,slip=0.05.")
 @debug_option
 def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, ...], profile: str,
-          layout: str | None, grasps: tuple[str, ...] | None, idle_retries: int | None, out_dir: Path, pddl: bool,
+          layout: str | None, grasps: tuple[str, ...] | None, idle_retries: int | None, cpu_cap_s: float | None,
+          out_dir: Path, pddl: bool,
           pddl_depth: int, perception: str, workers: int, executor: str, scheduler: str | None,
           faults: dict[str, float] | None) -> None:
     """Sweep object counts × runs and report the paper's Tables I and II and Fig. 5.
@@ -151,7 +155,7 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
         raise click.BadParameter("--scheduler needs --executor dask", param_hint="--scheduler")
     _require_bench_extra(pddl, executor)
     options = SweepOptions(objects, runs, seed, selection, out_dir, pddl, pddl_depth, workers, executor, scheduler,
-                           perception, faults, scene_axes(profile, layout, grasps, idle_retries))
+                           perception, faults, scene_axes(profile, layout, grasps, idle_retries, cpu_cap_s))
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     try:
         with Progress(*columns, console=progress_console()) as live:
