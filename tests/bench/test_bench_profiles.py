@@ -68,3 +68,16 @@ def test_a_run_past_its_cpu_cap_is_recorded_as_capped() -> None:
     row = execute_run(dataclasses.replace(spec, minimum=False))
     assert row["status"] == "cpu_cap" and not row["solved"] and row["cpu_s"] > 0.05
     assert "cpu_cap=0.05" in row["scene"]
+
+
+def test_the_sweep_of_every_selection_is_projected_from_cpu_time() -> None:
+    from tmp_idan_cli.bench.runs import TABLE_II_OBJECTS
+    from tmp_idan_cli.bench.targets import check_targets
+
+    rows = [{"objects": n, "run": 0, "selection": sel, "status": "solved", "cpu_s": 10.0 if sel == "paper" else 30.0}
+            for n in TABLE_II_OBJECTS for sel in ("paper", "fewest")]
+    target, = [t for t in check_targets(rows) if t.name.startswith("every selection")]
+    # (10 + 30) s × 3 runs × 8 counts / 2 workers = 480 s
+    assert target.measured == "8 min" and target.met and target.note.startswith("projected")
+    partial, = [t for t in check_targets(rows[:4]) if t.name.startswith("every selection")]
+    assert partial.met is None and "unmeasured" in partial.note

@@ -13,6 +13,8 @@ from tmp_idan_cli.bench import summary as s
 
 DEFAULT_SWEEP_RUNS = 24
 SWEEP_BUDGET_S = 30 * 60
+SELECTIONS_SWEEP_BUDGET_S = 45 * 60  # every selection, 3 runs per count, on this 2-core machine
+SWEEP_WORKERS = 2
 
 
 @dataclass(frozen=True)
@@ -70,11 +72,42 @@ def check_targets(rows: Iterable[dict[str, Any]], sweep_wall_s: float | None = N
     out.append(Target("peak memory of a 64-object run", "≤ 500 MB", _fmt(peak, "MB"),
                       None if peak is None else peak <= 500))
 
+    cpu_estimate, cpu_note = _selections_sweep_cpu_estimate(rows)
+    if cpu_estimate is not None:
+        out.append(Target(f"every selection's sweep, {SWEEP_WORKERS} workers, from CPU time", "≤ 45 min",
+                          _fmt(cpu_estimate / 60, "min"), cpu_estimate <= SELECTIONS_SWEEP_BUDGET_S
+                          if "estimated" not in cpu_note else None, cpu_note))
     estimate, note = _default_sweep_estimate(paper_rows)
     if estimate is not None:
         out.append(Target("default sweep (24 runs) on this machine", "≤ 30 min", _fmt(estimate / 60, "min"),
                           estimate <= SWEEP_BUDGET_S if "estimated" not in note else None, note))
     return out
+
+
+def _selections_sweep_cpu_estimate(rows: list[dict[str, Any]]) -> tuple[float | None, str]:
+    """The sweep of every selection in these rows over Table II's counts, 3 runs each, on
+    ``SWEEP_WORKERS`` idle cores: the mean CPU time per (count, selection) × 3, summed, / workers.
+
+    CPU time, not wall: on a loaded machine wall times are 3-8x inflated.  Rows from before the
+    ``cpu_s`` column count nothing; a (count, selection) without rows makes it an estimate, its
+    runs taken at the mean of the measured ones.
+    """
+    from tmp_idan_cli.bench.runs import RUNS_PER_COUNT, TABLE_II_OBJECTS
+
+    selections = sorted({r["selection"] for r in rows})
+    measured = {(n, sel): s.mean(s.column([r for r in g if r["selection"] == sel], "cpu_s"))
+                for n, g in s.by_count(rows).items() for sel in selections}
+    known = [v for v in measured.values() if v is not None]
+    if not known:
+        return None, ""
+    fill = sum(known) / len(known)
+    cells = [(n, sel) for n in TABLE_II_OBJECTS for sel in selections]
+    total = sum(RUNS_PER_COUNT * (measured.get(c) if measured.get(c) is not None else fill) for c in cells)
+    missing = sum(1 for c in cells if measured.get(c) is None)
+    label = f"{len(selections)} selections × {len(TABLE_II_OBJECTS)} counts × {RUNS_PER_COUNT} runs"
+    if missing:
+        return total / SWEEP_WORKERS, f"estimated: {label}, {missing} of {len(cells)} count/selection cells unmeasured"
+    return total / SWEEP_WORKERS, f"projected from CPU time: {label}"
 
 
 def _default_sweep_estimate(rows: list[dict[str, Any]]) -> tuple[float | None, str]:
