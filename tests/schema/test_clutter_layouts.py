@@ -104,14 +104,14 @@ def test_columns_put_the_target_at_the_back_with_finger_wide_lanes(count: int) -
     # the target in the back row: nothing stands behind it
     assert all(o.position[0] <= target.position[0] + 0.005 for o in first.objects)
     in_front = [o for o in first.objects if o is not target and abs(o.position[1] - target.position[1]) < 0.01]
-    assert len(in_front) >= {4: 1, 20: 3, 64: 5}[count]  # more objects, more of them in front of the target
+    assert len(in_front) >= {4: 1, 20: 3, 64: 4}[count]  # more objects, more of them in front of the target
     # beside one another, objects stand a lane apart (a finger fits); behind one another, the clearance
     for a in first.objects:
         for b in first.objects:
             if a is not b and abs(a.position[0] - b.position[0]) < 0.01:
-                assert gap(footprint(a), footprint(b)) >= 0.035 - 0.007
+                assert gap(footprint(a), footprint(b)) >= 0.025 - 0.007
             elif a is not b:
-                assert gap(footprint(a), footprint(b)) >= spec.clearance - 0.007
+                assert gap(footprint(a), footprint(b)) >= 0.02 - 0.007
 
 
 def test_columns_refuse_a_count_the_table_cannot_hold() -> None:

@@ -3,7 +3,7 @@
 Side grasps come from the front: on a table where neighbours stand 1 cm apart all round, every
 object's fingers brush the next one and no pick frees anything (the scatter tables with side grasps
 only, measured).  Here the columns stand ``gap`` apart (a hand's fingers fit in the lane between
-two), the objects of one column ``clearance`` apart front to back.  The target stands in the back
+two), the objects of one column ``clearance`` apart front to back (at least ``MIN_ROW_GAP``).  The target stands in the back
 row, its column drawn by the seed near the middle; the others fill the cells nearest it, so an
 object is in the way of the ones behind it, and the more objects, the more of them stand in front
 of the target.  Boxes face the robot (a side grasp closes across a face).
@@ -18,8 +18,12 @@ from tmp_idan_cli.schema.clutter_shapes import GeneratedClutter, TableFull, colo
 from tmp_idan_cli.schema.scenario import Clutter, Region, usable_area
 from tmp_idan_cli.schema.scenario_geometry import inside, too_close
 
-# surface gaps between columns when ``gap`` is not given: a side grasp's finger and its slack
-DEFAULT_LANE = (0.035, 0.040)
+# surface gaps between columns when ``gap`` is not given: a side grasp's finger and its slack, and
+# no wider, so that 64 objects fit in 5 rows of 13
+DEFAULT_LANE = (0.025, 0.028)
+# front to back, objects stand at least this far apart whatever ``clearance`` says: at 1 cm a hand
+# that nudged one object toppled it onto the next, and 13 of 20 fell like dominoes (measured)
+MIN_ROW_GAP = 0.02
 JITTER = 0.003  # metres a cell's object is moved off its cell's centre at random
 # the target's column is drawn within this distance of the table's middle
 TARGET_COLUMN_SPREAD = 0.10
@@ -35,7 +39,7 @@ def columns(spec: Clutter, rng: random.Random, table: Region, target: str | None
     widest = max(max(s.at(0.0, 0.0, 0.0).extent()) for s in shapes) * 2
     lo, hi = spec.gap if spec.gap is not None else DEFAULT_LANE
     lane = rng.uniform(lo, hi)
-    pitch_y, pitch_x = widest + lane, widest + spec.clearance
+    pitch_y, pitch_x = widest + lane, widest + max(spec.clearance, MIN_ROW_GAP)
     back = x1 - BACK_INSET - widest / 2
     middle = (y0 + y1) / 2
     target_y = middle + rng.uniform(-TARGET_COLUMN_SPREAD, TARGET_COLUMN_SPREAD)
