@@ -10,13 +10,13 @@ from tmp_idan_cli.bench.store import row_key
 def test_the_default_profile_is_the_papers_clutter() -> None:
     axes = PROFILES[DEFAULT_PROFILE]
     assert (DEFAULT_PROFILE, axes.layout, axes.grasps, axes.idle_retries) == ("paper-like", "columns", ("side",), 3)
-    assert axes.cpu_cap_s == 240.0 and scene_axes("paper-like", cpu_cap_s=0).cpu_cap_s is None
+    assert axes.cpu_cap_s == 120.0 and scene_axes("paper-like", cpu_cap_s=0).cpu_cap_s is None
     assert PROFILES["scatter"] == SceneAxes() and SceneAxes().label == ""  # old rows stay resumable
     assert scene_axes("scatter", grasps=("side",)).label == "grasps=side"
-    assert scene_axes("paper-like").label == "layout=columns grasps=side idle_retries=3 cpu_cap=240"
-    assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side idle_retries=3 cpu_cap=240"
+    assert scene_axes("paper-like").label == "layout=columns grasps=side idle_retries=3 cpu_cap=120"
+    assert scene_axes("paper-like", layout="rows").label == "layout=rows grasps=side idle_retries=3 cpu_cap=120"
     assert scene_axes("paper-like", layout="packed", grasps=("top", "side"), idle_retries=0).label == (
-        "layout=packed grasps=top+side idle_retries=0 cpu_cap=240")
+        "layout=packed grasps=top+side idle_retries=0 cpu_cap=120")
 
 
 def test_the_axes_reach_the_scenario_and_the_key() -> None:

@@ -47,9 +47,10 @@ class SceneAxes:
         return " ".join(parts)
 
 
-# 72 runs (3 selections x 24) on 2 workers in 45 min leave 75 s of wall time a run on average; the
-# small scenes take 5-35 s, so a deep one may take a few minutes of CPU, not the hour it would
-PAPER_LIKE_CPU_CAP_S = 240.0
+# 72 runs (3 selections x 24) on 2 workers in 45 min leave 75 s of CPU a run on average.  Measured
+# (2026-12-18) a run takes 17 s of CPU at 8 objects, 30-61 s at 20, 29-94 s at 30: with every run
+# at 42-64 objects capped at 120 s the sweep is at most (10+17+30+60+94+3*120) * 9 / 2 s = 43 min
+PAPER_LIKE_CPU_CAP_S = 120.0
 
 PROFILES: dict[str, SceneAxes] = {
     "paper-like": SceneAxes(layout="columns", grasps=("side",), idle_retries=3, cpu_cap_s=PAPER_LIKE_CPU_CAP_S),

@@ -105,7 +105,7 @@ class _Progress:
               "feasible state (paper-like: 3; scatter: the files' own, unbounded).")
 @click.option("--cpu-cap", "cpu_cap_s", type=click.FloatRange(0, 1e6),
               help="Override the profile's CPU seconds per run, past which a run stops as cpu_cap "
-              "(paper-like: 240; scatter: none; 0: none).")
+              "(paper-like: 120; scatter: none; 0: none).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), default="bench-out", callback=_reject_empty,
               show_default=True, help="Directory for runs.csv, runs.json and the plots; a re-run resumes it.")
 @click.option("--pddl/--no-pddl", default=True, show_default=True,
