@@ -5,8 +5,8 @@ grasps only, as the authors' system grasps (one horizontal approach per arm, lik
 on ``columns`` tables (``schema/clutter_columns.py``): the target in the back row, the others in
 columns in front of it and beside it, finger-wide lanes between the columns, so the objects in
 front can be taken from the front and the target after them; the more objects, the more stand in
-front (exhaustive minimum, 3 seeds each: 0 at 4 objects, 1 at 8; ``fewest`` plans 5 at 30, 12 at
-64).  It is the default.  On the shipped ``clutter-N.yaml`` scatter tables (1 cm between
+front (exhaustive minimum, 3 seeds each: 0 at 4 objects, 1 at 8; ``fewest`` plans 6 and 15 at
+64 on two seeds).  It is the default.  On the shipped ``clutter-N.yaml`` scatter tables (1 cm between
 neighbours all round) side grasps free nothing: no set of picks frees the target in 12 of 12
 scenes of 6-10 objects, and at 8 objects often no hand reaches even the target.  ``scatter`` is
 those tables with top and side grasps, which block the target far less.  ``--layout`` and
