@@ -27,7 +27,7 @@ def peak_rss_mb() -> float:
 
 def execute_run(spec: RunSpec) -> dict[str, Any]:
     """One row of the sweep; a run that raises becomes a row with ``status: error`` and the reason."""
-    started = time.perf_counter()
+    started, started_cpu = time.perf_counter(), time.process_time()
     row: dict[str, Any] = {"objects": spec.objects, "run": spec.run, "seed": spec.seed, "selection": spec.selection,
                            "perception": spec.perception, "faults": faults_label(dict(spec.faults)),
                            "scene": spec.axes.label}
@@ -48,6 +48,7 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
             row.update(pddl_status=f"error: {type(error).__name__}: {error}",
                        pddl_traceback=traceback.format_exc(limit=6))
     row["wall_s"] = time.perf_counter() - started
+    row["cpu_s"] = time.process_time() - started_cpu  # load-independent, unlike wall_s
     return row
 
 
@@ -59,17 +60,20 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
     with geometry_timed(timeline):
         options = PlanOptions(selection=spec.selection, perception=spec.perception,
                               faults=dict(spec.faults) or None)
-        report = plan_scenario(loaded, options, observer=timeline)
+        over_cap = _cpu_cap(spec.axes.cpu_cap_s)
+        report = plan_scenario(loaded, options, observer=timeline, cancel=over_cap)
     r, c = report.result, report.result.counts
     graphs = timeline.per_graph()
     search = [g.search_s for g in graphs]
     engine = [g.engine_s for g in graphs]
     d = r.depth
     final = report.final_scene
+    capped = r.status.value == "interrupted" and over_cap is not None and over_cap()
     return {
         "target": r.target,
         "solved": r.solved,
-        "status": r.status.value,
+        # a run stopped by the profile's CPU cap is its own status, not an interruption by the user
+        "status": "cpu_cap" if capped else r.status.value,
         "d": d,
         "objects_rearranged": len(report.rearranged),
         "rearranged": report.rearranged,
@@ -96,6 +100,10 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
         "decisions": len(report.decisions_s),
         "decision_median_s": statistics.median(report.decisions_s) if report.decisions_s else None,
         "decision_max_s": max(report.decisions_s, default=None),
+        # CPU time: the first decision is the cold one (IK of every object it asks about)
+        "decision_cpu_first_s": report.decisions_cpu_s[0] if report.decisions_cpu_s else None,
+        "decision_cpu_median_s": statistics.median(report.decisions_cpu_s) if report.decisions_cpu_s else None,
+        "decision_cpu_max_s": max(report.decisions_cpu_s, default=None),
         **perception_columns(report.perception),
         "graphs": [
             {"engine_s": g.engine_s, "search_s": g.search_s, "geometry_s": g.geometry_s, "attempts": g.attempts,
@@ -103,6 +111,14 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
             for g in graphs
         ],
     }
+
+
+def _cpu_cap(cap_s: float | None):  # type: ignore[no-untyped-def]
+    """A ``cancel`` callable true once this process has used ``cap_s`` of CPU since now (None: never)."""
+    if cap_s is None:
+        return None
+    started = time.process_time()
+    return lambda: time.process_time() - started > cap_s
 
 
 def _minimum(spec: RunSpec) -> dict[str, Any]:

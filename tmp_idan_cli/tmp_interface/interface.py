@@ -28,6 +28,10 @@ from tmp_idan_cli.world.simulation import Simulation
 
 
 BLOCKER_GRASPS_PER_ARM = 8  # grasps scored per arm when looking for what obstructs the target
+# objects the fewest search may ask the geometry about once it has a first sequence: each costs the
+# IK of all its grasps (0.3 s CPU at load), and the shorter branches of a 64-object columns table
+# pass through dozens of them (the exact search at small counts is the exhaustive reference)
+FEWEST_EXTRA_ASKS = 4
 
 
 def _gui_window() -> Callable[[Simulation], Any]:
@@ -77,6 +81,7 @@ class TmpInterface:
         # Each fewest decision's time, for the bench: one per configuration of the table (the engine
         # asks again before every choice; on an unchanged table that is a look-up, not a decision).
         self.decisions_s: list[float] = []
+        self.decisions_cpu_s: list[float] = []  # the same decisions' CPU time, which load does not inflate
         self._fewest_cache: tuple[tuple[object, ...], list[str]] | None = None
 
     def __enter__(self) -> TmpInterface:
@@ -147,15 +152,17 @@ class TmpInterface:
         """The ``fewest`` selection's source: the objects to move, in order, on a shortest sequence
         that frees the target, then the target; empty when the target is not on the table or when
         nothing known frees it (the domain's costs decide then)."""
-        started = time.perf_counter()
+        started, started_cpu = time.perf_counter(), time.process_time()
         target, cache = self.scene.target, self.grasp_blockers
         on_table = cache.begin()
         if self._fewest_cache is not None and self._fewest_cache[0] == cache.configuration:
             return list(self._fewest_cache[1])  # asked again on the same scene: not a decision
-        order = fewest_removal(target, cache.blockers_of, on_table, cost_of=cache.query_cost) if target in on_table else None
+        order = fewest_removal(target, cache.blockers_of, on_table, cost_of=cache.query_cost,
+                               extra_asks=FEWEST_EXTRA_ASKS) if target in on_table else None
         answer = [] if order is None else [*order, target]
         self._fewest_cache = (cache.configuration, answer)
         self.decisions_s.append(time.perf_counter() - started)
+        self.decisions_cpu_s.append(time.process_time() - started_cpu)
         return list(answer)
 
     def fewest_objects(self) -> int | None:
