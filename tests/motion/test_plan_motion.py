@@ -156,7 +156,9 @@ def test_cancel_during_the_search() -> None:
 
     result = plan(world, ARM_START, ARM_GOAL, max_checks=1_000_000, cancel=cancel)
     assert result.status is MotionStatus.CANCELLED
-    assert result.validity_checks == 100
+    # cancel is asked before every budgeted check; the space only for states not seen before
+    # (OMPL asks about the start and goal again), so at most 100 reached it.
+    assert 0 < result.validity_checks == world.checks <= 100
     assert result.message == "cancelled"
 
 
@@ -247,3 +249,14 @@ def test_start_equal_to_goal_is_the_trivial_direct_path() -> None:
     result = plan(gap_wall(), (0.2, 0.2), (0.2, 0.2))
     assert result.status is MotionStatus.SOLVED and result.planner == DIRECT
     assert result.path_length == 0.0
+
+
+def test_the_budget_asks_the_space_once_per_configuration() -> None:
+    from tmp_idan_cli.motion.budget import CheckBudget
+
+    world = gap_wall()
+    budget = CheckBudget(world, 10, 60.0)
+    assert budget.check((0.5, 0.1)) is False and budget.check((0.5, 0.1)) is False
+    assert budget.unbudgeted((0.5, 0.1)) is False
+    assert budget.check((0.1, 0.1)) is True and budget.unbudgeted((0.1, 0.1)) is True
+    assert budget.count == world.checks == 2

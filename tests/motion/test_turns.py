@@ -41,7 +41,8 @@ class CountingPlanner:
         if self.needs < 0:  # a planner that gives up without checking anything
             return "Timeout"
         while self.done < self.needs:
-            if not self.budget.check((0.0,)):
+            # A new state each time: the budget answers a state it has seen without counting it.
+            if not self.budget.check((float(ord(self.name)), float(self.done))):
                 return "Timeout"
             self.done += 1
         self.problem.solved = True

@@ -28,6 +28,10 @@ class CheckBudget:
     "invalid" from that, so no unchecked motion can enter a path; it just stops growing, and the
     termination hook (``on_stop``) tells OMPL to end ``solve()`` at its next iteration. That keeps
     ``count`` at most ``max_checks`` however many checks a planner iteration makes.
+
+    Answers are remembered per configuration for the query (the world does not change during one):
+    the dense re-check of a path, its repair and a fallback ask again about the very points checked
+    before, and ``count`` counts only the questions put to the space.
     """
 
     def __init__(
@@ -45,6 +49,7 @@ class CheckBudget:
         self.stopped: StopReason | None = None
         self.error: BaseException | None = None
         self.on_stop: Callable[[], None] | None = None
+        self._known: dict[tuple[float, ...], bool] = {}
 
     def check(self, q: Sequence[float]) -> bool:
         """A budgeted validity check; never raises (an exception stops the budget and is kept)."""
@@ -57,8 +62,7 @@ class CheckBudget:
                 return self._stop(StopReason.TIME)
             if self._cancel is not None and self._cancel():
                 return self._stop(StopReason.CANCELLED)
-            self.count += 1
-            return bool(self._is_valid(q))
+            return self._ask(q)
         except BaseException as exc:  # noqa: BLE001 - OMPL's C++ frames must not see it; re-raised later
             self.error = exc
             return self._stop(StopReason.ERROR)
@@ -84,8 +88,16 @@ class CheckBudget:
 
     def unbudgeted(self, q: Sequence[float]) -> bool:
         """A counted check outside the budget: the dense re-check of a path must always run."""
-        self.count += 1
-        return bool(self._is_valid(q))
+        return self._ask(q)
+
+    def _ask(self, q: Sequence[float]) -> bool:
+        """The space's answer for ``q``, asked (and counted) only the first time."""
+        key = tuple(q)
+        known = self._known.get(key)
+        if known is None:
+            self.count += 1
+            known = self._known[key] = bool(self._is_valid(q))
+        return known
 
     def _stop(self, reason: StopReason) -> bool:
         self.stopped = reason
