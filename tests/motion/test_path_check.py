@@ -7,7 +7,14 @@ import math
 import pytest
 from worlds import gap_wall, open_square
 
-from tmp_idan_cli.motion.path_check import densify, first_invalid, path_is_valid, path_length, segment_steps
+from tmp_idan_cli.motion.path_check import (
+    densify,
+    first_invalid,
+    path_is_clear,
+    path_is_valid,
+    path_length,
+    segment_steps,
+)
 
 
 def test_densify_keeps_waypoints_and_bounds_every_step() -> None:
@@ -78,3 +85,43 @@ def test_motion_is_valid_checks_the_interior_midpoint_first() -> None:
     assert world.checks == 1  # the midpoint (0.5, 0.1) is in the wall
     assert motion_is_valid(world.is_valid, (0.1, 0.5), (0.9, 0.5), 0.01)
     assert world.checks == 1 + 79  # 80 steps: 79 interior points, the ends not re-checked
+
+
+def _recording(world):  # type: ignore[no-untyped-def]
+    asked: list[tuple[float, ...]] = []
+
+    def is_valid(q):  # type: ignore[no-untyped-def]
+        asked.append(tuple(q))
+        return world.is_valid(q)
+
+    return is_valid, asked
+
+
+@pytest.mark.parametrize("path", [
+    [(0.1, 0.1), (0.9, 0.1)],  # through the wall
+    [(0.1, 0.5), (0.9, 0.5)],  # through the gap
+    [(0.1, 0.1), (0.3, 0.5), (0.7, 0.5), (0.9, 0.1)],  # around through the gap
+    [(0.1, 0.1), (0.3, 0.5), (0.7, 0.1), (0.9, 0.5)],  # clips the wall in its middle segment
+    [(0.5, 0.1), (0.1, 0.1)],  # starts in the wall
+])
+def test_path_is_clear_agrees_with_the_ordered_check_on_the_same_points(path) -> None:  # type: ignore[no-untyped-def]
+    world = gap_wall()
+    clear_check, clear_asked = _recording(world)
+    ordered_check, ordered_asked = _recording(world)
+    assert path_is_clear(clear_check, path, 0.01) == (first_invalid(ordered_check, path, 0.01) is None)
+    dense = set(densify(path, 0.01))
+    assert set(clear_asked) <= dense  # never a point the executor's check would not visit
+    if first_invalid(world.is_valid, path, 0.01) is None:
+        assert set(clear_asked) == dense  # a clear path had every point checked
+
+
+def test_path_is_clear_rejects_a_clipping_path_in_fewer_checks() -> None:
+    # The wall sits in the middle of a long segment: path order walks up to it, midpoints hit it.
+    world = gap_wall()
+    path = [(0.0, 0.1), (1.0, 0.1)]
+    clear_check, clear_asked = _recording(world)
+    ordered_check, ordered_asked = _recording(world)
+    assert not path_is_clear(clear_check, path, 0.01)
+    assert first_invalid(ordered_check, path, 0.01) == 0
+    assert len(clear_asked) < len(ordered_asked) // 4
+    assert not path_is_clear(world.is_valid, [], 0.01)

@@ -99,6 +99,21 @@ def motion_is_valid(
     return True
 
 
+def path_is_clear(
+    is_valid: Callable[[Sequence[float]], bool], path: Sequence[Sequence[float]], max_step: float
+) -> bool:
+    """Whether every point of the path, densified to ``max_step``, passes ``is_valid``.
+
+    The same points as ``first_invalid`` checks, in another order: the waypoints first, then each
+    segment's interior midpoints first, so a path that clips something (a coarse search's, before
+    its repair) is usually rejected in a few checks instead of after everything in front of the clip.
+    An empty path is not clear.
+    """
+    if not path or not all(is_valid(q) for q in path):
+        return False
+    return all(motion_is_valid(is_valid, a, b, max_step) for a, b in zip(path, path[1:]))
+
+
 def path_is_valid(space: ConfigurationSpace, path: Sequence[Sequence[float]], max_step: float) -> bool:
     """Whether every point of the path, densified to ``max_step``, is valid in ``space``.
 

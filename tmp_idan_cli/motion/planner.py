@@ -5,10 +5,11 @@ valid), one OMPL search (the default's two planners in turns) whose motions are 
 ``COARSE_FACTOR`` times coarser than the space's resolution, simplification, then a dense joint-
 space re-check of the path that is returned, at the full resolution; the simplified path falls back
 to the raw one if it fails that re-check, and a path that still clips something is repaired segment
-by segment by full-resolution searches (a last full-resolution search from start to goal if a
-repair fails). Every path returned has passed the dense re-check against the space's own
-``is_valid``. All of it runs on one budget of validity checks (reproducible) and a wall-clock bound
-(a safety net).
+by segment by full-resolution searches (if a repair fails, the search from start to goal runs again
+``ESCALATION`` times finer, down to the full resolution). Every path returned has passed the dense
+re-check against the space's own ``is_valid``. All of it runs on one budget of validity checks
+(reproducible; a configuration asked about twice is checked once) and a wall-clock bound (a safety
+net).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import time
 from typing import Any, Callable, Sequence
 
 from tmp_idan_cli.motion.budget import CheckBudget, StopReason, sigint_stops
-from tmp_idan_cli.motion.path_check import first_invalid, motion_is_valid, path_length
+from tmp_idan_cli.motion.path_check import motion_is_valid, path_is_clear, path_length
 from tmp_idan_cli.motion.planners import DEFAULT_PLANNER, get_spec
 from tmp_idan_cli.motion.protocol import ConfigurationSpace, dimension, resolution_of, within_bounds
 from tmp_idan_cli.motion.result import Config, MotionResult, MotionStatus
@@ -42,8 +43,16 @@ DIRECT = "direct"
 # a segment that clips something is re-planned at the full resolution between its (valid) ends.
 # Measured with `tmp-idan bench-motion` (57 blocked queries, RRTConnect): 1 (off) solved 44 with
 # a median of 2,158 checks; 16 solved all 57 with a median of 582 (see README, Motion planning).
-COARSE_FACTOR = 16.0
+# On the 60 queries of 2026-12-18 in turns (seeds +0/+1000/+2000/+3000): 16 solved 233/240, 8
+# 238/240 (median 356 against 428 checks), 4 and 6 237-238/240; with ESCALATION, 8 solved 240/240.
+COARSE_FACTOR = 8.0
 REPAIR_DIVISOR = 4  # a clipped segment's re-plan gets this share of the search's checks
+# When a segment cannot be repaired (the coarse step jumped through something thin, as a shelf
+# board: its ends lie on either side), the whole search runs again this many times finer, in turns
+# as the first, until the full resolution (8, then 2, then 1). Measured as above: straight to the
+# full resolution solved 238/240, dividing by 4 or by 2 240/240 (RRTConnect alone in those re-searches
+# 238/240); in the thin-walled 2-D test world RRTConnect solved 8/8 seeds dividing by 4, 7/8 by 2.
+ESCALATION = 4.0
 
 # The planners' step (OMPL's "range") as a fraction of the space's maximum extent (12.4 rad for a
 # Baxter arm): 0.04 is half a radian, where OMPL's default 0.2 makes long, rarely valid motions.
@@ -145,9 +154,10 @@ def plan_motion(
     def run(a: Config, b: Config, factor: float, share: int, first: bool = False, alone: bool = False) -> Any:
         """One search from a to b at ``factor`` times the resolution, on ``share`` more checks.
 
-        ``alone``: without the planner's partner, for the repairs and the full-resolution fallback:
-        as good on bench-motion (233/240 solved over four seed sets either way) and better through
-        the narrow doors of the 2-D test worlds, where turns halve RRTConnect's share.
+        ``alone``: without the planner's partner, for the repairs of single segments: as good on
+        bench-motion (233/240 solved over four seed sets either way) and better through the narrow
+        doors of the 2-D test worlds, where turns halve RRTConnect's share. The finer searches from
+        start to goal run in turns like the first (240 against 238 of 240 solved alone).
 
         The first search counts the checks already made (start, goal, straight line) against its
         share, as the single search always did: with ``coarse=1`` results stay as they were. No
@@ -156,7 +166,7 @@ def plan_motion(
         if first:
             budget.restart(search_checks)
             simplify_cap = checks
-        else:  # later searches (repairs, the fine fallback) live on what is left of the same budget
+        else:  # later searches (repairs, the finer ones) live on what is left of the same budget
             budget.restart(min(budget.count + share, checks))
             simplify_cap = min(budget.count + share + int(SIMPLIFY_SHARE * checks), checks)
         with sigint_stops(budget):
@@ -175,7 +185,7 @@ def plan_motion(
         for candidate in candidates:
             if candidate is not None:
                 path = _pin_ends(candidate, a, b)
-                if first_invalid(budget.unbudgeted, path, step) is None:
+                if path_is_clear(budget.unbudgeted, path, step):
                     return path
         return None
 
@@ -211,10 +221,12 @@ def plan_motion(
     # Measured on bench-motion: checking the raw path before repairing the simplified one costs
     # fewer checks (median 582 against 703), raw RRT segments being short enough to rarely clip.
     path = dense_valid((outcome.simplified, outcome.raw), q0, q1)
-    if path is None and coarse > 1.0:
+    factor = coarse
+    while path is None and factor > 1.0 and outcome.raw is not None:
         path = repair(_pin_ends(outcome.simplified or outcome.raw, q0, q1))
-        if path is None:  # a segment could not be repaired: one search at the full resolution
-            outcome = run(q0, q1, 1.0, search_checks, alone=True)
+        if path is None:  # a segment could not be repaired: search again, finer
+            factor = max(1.0, factor / ESCALATION)
+            outcome = run(q0, q1, factor, search_checks)
             if outcome.raw is not None:
                 path = dense_valid((outcome.simplified, outcome.raw), q0, q1)
     if path is not None:
