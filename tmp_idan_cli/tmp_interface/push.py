@@ -29,13 +29,25 @@ CONTACT_GAP = 0.005  # the closed paddles start this far from the object's surfa
 # closing along the push its fingers would reach 22 mm).
 CLOSES_ALONG_PUSH = {Arm.LEFT: True, Arm.RIGHT: False}
 PUSHER_HALF_DEPTH = {Arm.LEFT: 0.023, Arm.RIGHT: 0.012}
-PUSH_HEIGHT = 0.03  # the gripper frame above the table top: the pads meet the object low, it slides
+# The right hand's two paddle ends spin a box narrower than this across the push, and it topples
+# (8 of 10 pushes of 2.5 cm boxes alone on the table; 3 cm and wider: none of 9; the left hand's
+# broad paddle pushed every 2.5 cm box upright).
+NARROWEST_FACE = {Arm.LEFT: 0.0, Arm.RIGHT: 0.03}
+# The gripper frame above the table top; the fingertips reach 4 mm below it.  The table's friction
+# (1.0) tips an object pushed higher above the table than about its half-width: pushed with the
+# frame 3 cm up, 2.5-3.5 cm objects toppled in 11 of 18 pushes alone on the table, at 1.2 cm in 4
+# (boxes pushed across a corner; hence ``_headings``).
+PUSH_HEIGHT = 0.012
+# Upright first; then leaning 0.5 rad (29 degrees) toward the push: upright, the hand above the
+# low fingertips meets the top of an object taller than about 11 cm (no 14 cm object could be
+# pushed); leaning, the right hand pushed all four 14 cm ones it reached without a topple.
+PUSH_PITCHES = (0.0, 0.5)
 HOVER_HEIGHT = 0.18  # above every object top (0.14 m): the hand descends straight down from here
 MIN_TRAVEL = 0.5 * PUSH_DISTANCE  # less than this and the push did not free anything
 CLEARANCE = 0.004  # kept between the pushed object's outline and any other along the push
 SWEEP_STEP = 0.005  # the push's sweep is checked at this spacing
 CORRIDOR_HALF_WIDTH = 0.05  # the strip from the target toward the robot its grasps come through
-HEADINGS = 16  # directions considered, every 22.5 degrees
+HEADINGS = 16  # directions considered for a cylinder, every 22.5 degrees
 MAX_PLANNED = 3  # directions planned before giving up
 CLOSED_FINGERS = (0.0, 0.0)  # both finger joints at zero: the simulator's closed gripper
 
@@ -109,8 +121,7 @@ def push_directions(fp: Footprint, obj_xy: tuple[float, float], target_xy: tuple
     occ = [(other, at) for other, at in others if within_push_reach(fp, obj_xy, other, at)]
     steps = max(2, math.ceil(PUSH_DISTANCE / SWEEP_STEP))
     scored = []
-    for k in range(HEADINGS):
-        a = 2 * math.pi * k / HEADINGS
+    for k, a in enumerate(_headings(fp)):
         d = (math.cos(a), math.sin(a))
         dest = (ox + d[0] * PUSH_DISTANCE, oy + d[1] * PUSH_DISTANCE)
         m = fp.radius + 0.01
@@ -121,6 +132,22 @@ def push_directions(fp: Footprint, obj_xy: tuple[float, float], target_xy: tuple
         scored.append((_away_score(dest, target_xy) - _away_score(obj_xy, target_xy), k, d))
     scored.sort(key=lambda s: (-round(s[0], 6), s[1]))
     return [d for score, _, d in scored if score > 0 or target_xy is None]
+
+
+def _headings(fp: Footprint) -> list[float]:
+    """A box is pushed square to one of its faces only: pushed across a corner it spins on it and
+    topples (4 of 6 such pushes of 2.5 cm boxes, none of 6 square to a face)."""
+    if fp.half is None:
+        return [2 * math.pi * k / HEADINGS for k in range(HEADINGS)]
+    return [(fp.yaw + k * math.pi / 2) % (2 * math.pi) for k in range(4)]
+
+
+def face_across(fp: Footprint, d: tuple[float, float]) -> float:
+    """How wide the object is across the push direction ``d`` (a box pushed square to a face)."""
+    if fp.half is None:
+        return 2 * fp.radius
+    c, s = math.cos(fp.yaw), math.sin(fp.yaw)
+    return 2 * (abs(-s * d[0] + c * d[1]) * fp.half[0] + abs(c * d[0] + s * d[1]) * fp.half[1])
 
 
 def within_push_reach(fp: Footprint, obj_xy: tuple[float, float], other: Footprint, at: tuple[float, float]) -> bool:
@@ -161,10 +188,16 @@ def _away_score(xy: tuple[float, float], target_xy: tuple[float, float] | None) 
     return math.dist(xy, target_xy) + (lateral if in_corridor else CORRIDOR_HALF_WIDTH)
 
 
-def _pusher_pose(xy: tuple[float, float], z: float, direction: tuple[float, float], arm: Arm) -> Pose:
-    """Gripper pointing down, its fingers closing along the push or across it (``CLOSES_ALONG_PUSH``)."""
-    fy = (direction[0], direction[1], 0.0) if CLOSES_ALONG_PUSH[arm] else (-direction[1], direction[0], 0.0)
-    fz = (0.0, 0.0, -1.0)
+def _pusher_pose(xy: tuple[float, float], z: float, direction: tuple[float, float], arm: Arm,
+                 pitch: float = 0.0) -> Pose:
+    """Gripper pointing down, its fingers closing along the push or across it (``CLOSES_ALONG_PUSH``),
+    its approach axis leaning ``pitch`` radians toward the push: the fingertips lead low while the
+    hand above them leans back, clear of a tall object's top."""
+    d = (direction[0], direction[1], 0.0)
+    fz = (d[0] * math.sin(pitch), d[1] * math.sin(pitch), -math.cos(pitch))
+    # closing along the push, the fingers' axis turns with the lean, staying square to the approach
+    fy = (d[0] * math.cos(pitch), d[1] * math.cos(pitch), math.sin(pitch)) if CLOSES_ALONG_PUSH[arm] \
+        else (-direction[1], direction[0], 0.0)
     fx = (fy[1] * fz[2] - fy[2] * fz[1], fy[2] * fz[0] - fy[0] * fz[2], fy[0] * fz[1] - fy[1] * fz[0])
     return (xy[0], xy[1], z), quat_from_axes(fx, fy, fz)
 
@@ -190,30 +223,41 @@ def _push_plans(tk: MotionToolkit, arm: Arm, oid: str, obstacles: set[str]) -> l
     xs = (table.center[0] - table.size[0] / 2, table.center[0] + table.size[0] / 2)
     ys = (table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2)
     start_q = tk.kb.arm_joints(arm)
-    z_push = table.height + PUSH_HEIGHT
     plans = []
     for d in push_directions(fp, (o.position[0], o.position[1]), target_xy, others, xs, ys):
+        if face_across(fp, d) < NARROWEST_FACE[arm]:
+            continue
         # the hand starts behind the outline: for a box, where its far side meets the push line
         back = _reach_back(fp, d) + CONTACT_GAP + PUSHER_HALF_DEPTH[arm]
         start_xy = (o.position[0] - d[0] * back, o.position[1] - d[1] * back)
         end_xy = (start_xy[0] + d[0] * (CONTACT_GAP + PUSH_DISTANCE), start_xy[1] + d[1] * (CONTACT_GAP + PUSH_DISTANCE))
-        hover = _pusher_pose(start_xy, table.height + HOVER_HEIGHT, d, arm)
-        low = _pusher_pose(start_xy, z_push, d, arm)
-        end = _pusher_pose(end_xy, z_push, d, arm)
-        q_hover = tk.ik(arm, hover, start_q)
-        if q_hover is None or not tk.clear(arm, q_hover, obstacles=obstacles):
-            continue
-        descend = tk.line(arm, q_hover, hover, low, obstacles=obstacles)
-        if descend is None:
-            continue
-        with tk.world.touching_allowed(arm, oid):
-            stroke = tk.line(arm, descend[-1], low, end, obstacles=obstacles)
-        if stroke is None:
-            continue
-        plans.append(PushPlan(d, q_hover, descend, stroke))
+        for pitch in PUSH_PITCHES:
+            plan = _stroke_plan(tk, arm, oid, d, start_xy, end_xy, pitch, start_q, obstacles)
+            if plan is not None:
+                plans.append(plan)
+                break
         if len(plans) >= MAX_PLANNED:
             break
     return plans
+
+
+def _stroke_plan(tk: MotionToolkit, arm: Arm, oid: str, d: tuple[float, float], start_xy: tuple[float, float],
+                 end_xy: tuple[float, float], pitch: float, start_q: Config, obstacles: set[str]) -> PushPlan | None:
+    """The hover, the straight descent behind the object and the stroke, with the hand leaning ``pitch``."""
+    table = tk.sim.scene.table
+    z_push = table.height + PUSH_HEIGHT
+    hover = _pusher_pose(start_xy, table.height + HOVER_HEIGHT, d, arm, pitch)
+    low = _pusher_pose(start_xy, z_push, d, arm, pitch)
+    end = _pusher_pose(end_xy, z_push, d, arm, pitch)
+    q_hover = tk.ik(arm, hover, start_q)
+    if q_hover is None or not tk.clear(arm, q_hover, obstacles=obstacles):
+        return None
+    descend = tk.line(arm, q_hover, hover, low, obstacles=obstacles)
+    if descend is None:
+        return None
+    with tk.world.touching_allowed(arm, oid):
+        stroke = tk.line(arm, descend[-1], low, end, obstacles=obstacles)
+    return None if stroke is None else PushPlan(d, q_hover, descend, stroke)
 
 
 def push(tk: MotionToolkit, task: Task) -> Acknowledgement:
