@@ -66,12 +66,13 @@ def test_no_clear_push_is_remembered_until_a_neighbour_moves(ringed_scene, monke
     entry = tmpi.toolkit.grasp_failures._none[("push", "red", Arm.RIGHT)]
     assert {f"n{i}" for i in range(6)} <= {oid for oid, _ in entry.obstacles}  # the ring rules out every direction
 
+    searches = searched[0]  # one a stroke length (push.PUSH_DISTANCES)
     again = tmpi.execute(Task("push", "red", Arm.RIGHT))
-    assert (again.status, again.message) == (first.status, first.message) and searched[0] == 1
+    assert (again.status, again.message) == (first.status, first.message) and searched[0] == searches
 
     sim = tmpi.sim
     sim.p.resetBasePositionAndOrientation(sim.bodies.objects["n3"], (0.55, -0.35, -0.04), (0, 0, 0, 1),
                                           physicsClientId=sim.client)
     sim.step(120)
     tmpi.execute(Task("push", "red", Arm.RIGHT))
-    assert searched[0] == 2
+    assert searched[0] > searches

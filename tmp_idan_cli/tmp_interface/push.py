@@ -10,7 +10,7 @@ push that topples the object or barely moves it is an execution failure.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Iterable
 
 from tmp_idan_cli.perception.scene_perception import Location
@@ -22,6 +22,8 @@ from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
 from tmp_idan_cli.world.transforms import Pose, quat_from_axes
 
 PUSH_DISTANCE = 0.06  # how far the object should travel: out of a finger's way (a 6 cm box's length)
+# Where no 6 cm stroke is clear, a 3 cm one may still open the 25 mm a side grasp's finger needs.
+PUSH_DISTANCES = (PUSH_DISTANCE, 0.03)
 CONTACT_GAP = 0.005  # the closed paddles start this far from the object's surface
 # How each closed hand meets the object, measured on the URDF's collision shapes: the left hand
 # closing along the push (its paddles' 44 mm broad faces lead; the fingers reach up to 23 mm ahead
@@ -43,7 +45,7 @@ PUSH_HEIGHT = 0.012
 # pushed); leaning, the right hand pushed all four 14 cm ones it reached without a topple.
 PUSH_PITCHES = (0.0, 0.5)
 HOVER_HEIGHT = 0.18  # above every object top (0.14 m): the hand descends straight down from here
-MIN_TRAVEL = 0.5 * PUSH_DISTANCE  # less than this and the push did not free anything
+MIN_TRAVEL = 0.5 * PUSH_DISTANCE  # less than this and the push did not free anything (half the stroke)
 CLEARANCE = 0.004  # kept between the pushed object's outline and any other along the push
 SWEEP_STEP = 0.005  # the push's sweep is checked at this spacing
 CORRIDOR_HALF_WIDTH = 0.05  # the strip from the target toward the robot its grasps come through
@@ -58,6 +60,7 @@ class PushPlan:
     q_hover: Config
     descend: list[Config]
     stroke: list[Config]
+    distance: float = PUSH_DISTANCE
 
 
 @dataclass(frozen=True)
@@ -109,7 +112,7 @@ def footprint_of(spec: SceneObject, yaw: float) -> Footprint:
 
 def push_directions(fp: Footprint, obj_xy: tuple[float, float], target_xy: tuple[float, float] | None,
                     others: Iterable[tuple[Footprint, tuple[float, float]]], table_x: tuple[float, float],
-                    table_y: tuple[float, float]) -> list[tuple[float, float]]:
+                    table_y: tuple[float, float], distance: float = PUSH_DISTANCE) -> list[tuple[float, float]]:
     """Unit directions that leave the object on free table, best first.
 
     Best: the destination farthest from the target's approach corridor and from the target.  A
@@ -119,15 +122,15 @@ def push_directions(fp: Footprint, obj_xy: tuple[float, float], target_xy: tuple
     """
     ox, oy = obj_xy
     occ = [(other, at) for other, at in others if within_push_reach(fp, obj_xy, other, at)]
-    steps = max(2, math.ceil(PUSH_DISTANCE / SWEEP_STEP))
+    steps = max(2, math.ceil(distance / SWEEP_STEP))
     scored = []
     for k, a in enumerate(_headings(fp)):
         d = (math.cos(a), math.sin(a))
-        dest = (ox + d[0] * PUSH_DISTANCE, oy + d[1] * PUSH_DISTANCE)
+        dest = (ox + d[0] * distance, oy + d[1] * distance)
         m = fp.radius + 0.01
         if not (table_x[0] + m <= dest[0] <= table_x[1] - m and table_y[0] + m <= dest[1] <= table_y[1] - m):
             continue
-        if not all(_clear_sweep(fp, obj_xy, d, steps, other, at) for other, at in occ):
+        if not all(_clear_sweep(fp, obj_xy, d, distance, steps, other, at) for other, at in occ):
             continue
         scored.append((_away_score(dest, target_xy) - _away_score(obj_xy, target_xy), k, d))
     scored.sort(key=lambda s: (-round(s[0], 6), s[1]))
@@ -159,12 +162,12 @@ def within_push_reach(fp: Footprint, obj_xy: tuple[float, float], other: Footpri
     return math.dist(obj_xy, at) - other.radius <= PUSH_DISTANCE + fp.radius + CLEARANCE
 
 
-def _clear_sweep(fp: Footprint, start: tuple[float, float], d: tuple[float, float], steps: int,
+def _clear_sweep(fp: Footprint, start: tuple[float, float], d: tuple[float, float], distance: float, steps: int,
                  other: Footprint, at: tuple[float, float]) -> bool:
     """Neighbours already closer than CLEARANCE may stay so, but the push must not close in on them."""
     allowed = min(CLEARANCE, fp.gap(start, other, at)) - 1e-4
     for i in range(1, steps + 1):
-        t = PUSH_DISTANCE * i / steps
+        t = distance * i / steps
         if fp.gap((start[0] + d[0] * t, start[1] + d[1] * t), other, at) < allowed:
             return False
     return True
@@ -223,21 +226,24 @@ def _push_plans(tk: MotionToolkit, arm: Arm, oid: str, obstacles: set[str]) -> l
     xs = (table.center[0] - table.size[0] / 2, table.center[0] + table.size[0] / 2)
     ys = (table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2)
     start_q = tk.kb.arm_joints(arm)
-    plans = []
-    for d in push_directions(fp, (o.position[0], o.position[1]), target_xy, others, xs, ys):
-        if face_across(fp, d) < NARROWEST_FACE[arm]:
-            continue
-        # the hand starts behind the outline: for a box, where its far side meets the push line
-        back = _reach_back(fp, d) + CONTACT_GAP + PUSHER_HALF_DEPTH[arm]
-        start_xy = (o.position[0] - d[0] * back, o.position[1] - d[1] * back)
-        end_xy = (start_xy[0] + d[0] * (CONTACT_GAP + PUSH_DISTANCE), start_xy[1] + d[1] * (CONTACT_GAP + PUSH_DISTANCE))
-        for pitch in PUSH_PITCHES:
-            plan = _stroke_plan(tk, arm, oid, d, start_xy, end_xy, pitch, start_q, obstacles)
-            if plan is not None:
-                plans.append(plan)
-                break
-        if len(plans) >= MAX_PLANNED:
-            break
+    plans: list[PushPlan] = []
+    for distance in PUSH_DISTANCES:
+        for d in push_directions(fp, obj_xy, target_xy, others, xs, ys, distance):
+            if face_across(fp, d) < NARROWEST_FACE[arm]:
+                continue
+            # the hand starts behind the outline: for a box, where its far side meets the push line
+            back = _reach_back(fp, d) + CONTACT_GAP + PUSHER_HALF_DEPTH[arm]
+            start_xy = (obj_xy[0] - d[0] * back, obj_xy[1] - d[1] * back)
+            end_xy = (start_xy[0] + d[0] * (CONTACT_GAP + distance), start_xy[1] + d[1] * (CONTACT_GAP + distance))
+            for pitch in PUSH_PITCHES:
+                plan = _stroke_plan(tk, arm, oid, d, start_xy, end_xy, pitch, start_q, obstacles)
+                if plan is not None:
+                    plans.append(replace(plan, distance=distance))
+                    break
+            if len(plans) >= MAX_PLANNED:
+                return plans
+        if plans:  # a longer stroke is planned: the shorter ones are not needed
+            return plans
     return plans
 
 
@@ -306,7 +312,7 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, pp: PushPlan, path) -> 
     travel = math.dist(before[:2], o.position[:2])
     if o.location is not Location.TABLE:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the push left {oid} {o.location.value}")
-    if travel < MIN_TRAVEL:
+    if travel < 0.5 * pp.distance:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the push moved {oid} only {100 * travel:.1f} cm")
     heading = math.degrees(math.atan2(pp.direction[1], pp.direction[0]))
     return acknowledge(AckStatus.SUCCESS, task, ep, f"pushed {oid} {100 * travel:.1f} cm toward {heading:.0f} deg")
