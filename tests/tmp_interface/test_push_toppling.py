@@ -12,7 +12,7 @@ from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import Box, Scene
 from tmp_idan_cli.task_planner.protocol import AckStatus, Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
-from tmp_idan_cli.tmp_interface.push import MIN_TRAVEL, footprint_of, push_directions
+from tmp_idan_cli.tmp_interface.push import MIN_TRAVEL, PUSH_DISTANCES, footprint_of, push_directions
 
 
 def _alone(obj: Box) -> Scene:
@@ -54,3 +54,15 @@ def test_the_right_hand_refuses_a_narrow_box_the_left_hand_pushes_upright() -> N
         assert pushed.status is AckStatus.SUCCESS, pushed.message
         tilt, travel = _upright_travel(tmpi, "thin", (0.70, 0.10))
         assert tilt < 5 and travel >= MIN_TRAVEL
+
+
+def test_a_ring_too_close_for_a_6_cm_stroke_leaves_a_3_cm_one() -> None:
+    # Eight neighbours 3.5 cm from the object's surface: every 6 cm sweep meets one, a 3 cm sweep
+    # stays 5 mm clear of them (more than push.CLEARANCE).
+    centre, table = (0.65, -0.15), ((0.45, 0.80), (-0.45, 0.45))
+    fp = footprint_of(cylinder("o", centre), 0.0)
+    ring = [(footprint_of(cylinder(f"n{k}", centre), 0.0),
+             (centre[0] + 0.075 * math.cos(k * math.pi / 4), centre[1] + 0.075 * math.sin(k * math.pi / 4)))
+            for k in range(8)]
+    assert push_directions(fp, centre, (0.66, 0.0), ring, *table, distance=PUSH_DISTANCES[0]) == []
+    assert push_directions(fp, centre, (0.66, 0.0), ring, *table, distance=PUSH_DISTANCES[1])
