@@ -38,8 +38,15 @@ NARROWEST_FACE = {Arm.LEFT: 0.0, Arm.RIGHT: 0.03}
 # The gripper frame above the table top; the fingertips reach 4 mm below it.  The table's friction
 # (1.0) tips an object pushed higher above the table than about its half-width: pushed with the
 # frame 3 cm up, 2.5-3.5 cm objects toppled in 11 of 18 pushes alone on the table, at 1.2 cm in 4
-# (boxes pushed across a corner; hence ``_headings``).
-PUSH_HEIGHT = 0.012
+# of 24 (2.5 cm boxes; hence ``NARROWEST_FACE``).  So the low stroke comes first; the higher one
+# only for an object wide enough along the push (``TIP_RATIO``): low, the hand above the
+# fingertips meets the top of a 12 cm object, and beside it, a neighbour's (boxed-target).
+PUSH_HEIGHTS = (0.012, 0.03)
+TIP_DEPTH = 0.004
+# Pushed higher above the table than this times how far it reaches ahead of its centre along
+# the push, an object may tip: at 2.6 cm 2 cm cylinders stayed upright (4 of 4) but 1.75 cm ones
+# and 3.5 cm boxes fell, so the higher stroke is kept for objects reaching 2.6 cm ahead or more.
+TIP_RATIO = 1.0
 # Upright first; then leaning 0.5 rad (29 degrees) toward the push: upright, the hand above the
 # low fingertips meets the top of an object taller than about 11 cm (no 14 cm object could be
 # pushed); leaning, the right hand pushed all four 14 cm ones it reached without a topple.
@@ -235,11 +242,9 @@ def _push_plans(tk: MotionToolkit, arm: Arm, oid: str, obstacles: set[str]) -> l
             back = _reach_back(fp, d) + CONTACT_GAP + PUSHER_HALF_DEPTH[arm]
             start_xy = (obj_xy[0] - d[0] * back, obj_xy[1] - d[1] * back)
             end_xy = (start_xy[0] + d[0] * (CONTACT_GAP + distance), start_xy[1] + d[1] * (CONTACT_GAP + distance))
-            for pitch in PUSH_PITCHES:
-                plan = _stroke_plan(tk, arm, oid, d, start_xy, end_xy, pitch, start_q, obstacles)
-                if plan is not None:
-                    plans.append(replace(plan, distance=distance))
-                    break
+            plan = _first_stroke(tk, arm, oid, d, start_xy, end_xy, _reach_back(fp, d), start_q, obstacles)
+            if plan is not None:
+                plans.append(replace(plan, distance=distance))
             if len(plans) >= MAX_PLANNED:
                 return plans
         if plans:  # a longer stroke is planned: the shorter ones are not needed
@@ -247,11 +252,27 @@ def _push_plans(tk: MotionToolkit, arm: Arm, oid: str, obstacles: set[str]) -> l
     return plans
 
 
+def _first_stroke(tk: MotionToolkit, arm: Arm, oid: str, d: tuple[float, float], start_xy: tuple[float, float],
+                  end_xy: tuple[float, float], ahead: float, start_q: Config, obstacles: set[str]) -> PushPlan | None:
+    """The lowest stroke the hand finds room for, upright before leaning; none that would tip the
+    object (``ahead``: how far it reaches ahead of its centre along the push)."""
+    for height in PUSH_HEIGHTS:
+        if height - TIP_DEPTH > TIP_RATIO * ahead:
+            break
+        for pitch in PUSH_PITCHES:
+            plan = _stroke_plan(tk, arm, oid, d, start_xy, end_xy, height, pitch, start_q, obstacles)
+            if plan is not None:
+                return plan
+    return None
+
+
 def _stroke_plan(tk: MotionToolkit, arm: Arm, oid: str, d: tuple[float, float], start_xy: tuple[float, float],
-                 end_xy: tuple[float, float], pitch: float, start_q: Config, obstacles: set[str]) -> PushPlan | None:
-    """The hover, the straight descent behind the object and the stroke, with the hand leaning ``pitch``."""
+                 end_xy: tuple[float, float], height: float, pitch: float, start_q: Config,
+                 obstacles: set[str]) -> PushPlan | None:
+    """The hover, the straight descent behind the object and the stroke ``height`` above the table,
+    with the hand leaning ``pitch``."""
     table = tk.sim.scene.table
-    z_push = table.height + PUSH_HEIGHT
+    z_push = table.height + height
     hover = _pusher_pose(start_xy, table.height + HOVER_HEIGHT, d, arm, pitch)
     low = _pusher_pose(start_xy, z_push, d, arm, pitch)
     end = _pusher_pose(end_xy, z_push, d, arm, pitch)
