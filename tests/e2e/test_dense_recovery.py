@@ -7,6 +7,7 @@ goal area, nothing left in a hand.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -60,6 +61,10 @@ def test_injected_grasp_misses_grow_graphs_and_leave_no_hand_full() -> None:
 @lru_cache(maxsize=None)
 def _boxed() -> tuple[RunReport, dict[str, tuple[float, float]]]:
     loaded = load_scenario(str(ROOT / "scenarios" / "boxed-target.yaml"))
+    # The check budget of a 1 s query with a wall-clock bound loose enough never to fire on a
+    # loaded machine, so that the golden reproduces (the way home after the second push is planned).
+    limits = loaded.scenario.limits.model_copy(update={"motion_time_s": 5.0, "motion_checks": 5000})
+    loaded = replace(loaded, scenario=loaded.scenario.model_copy(update={"limits": limits}))
     return plan_scenario(loaded, PlanOptions()), {o.id: o.position for o in loaded.scenario.objects}
 
 
