@@ -42,7 +42,7 @@ NARROWEST_FACE = {Arm.LEFT: 0.0, Arm.RIGHT: 0.03}
 # only for an object wide enough along the push (``TIP_RATIO``): low, the hand above the
 # fingertips meets the top of a 12 cm object, and beside it, a neighbour's (boxed-target).
 PUSH_HEIGHTS = (0.012, 0.03)
-TIP_DEPTH = 0.004
+TIP_DEPTH = 0.004  # the fingertips below the gripper frame: where they meet the object
 # Pushed higher above the table than this times how far it reaches ahead of its centre along
 # the push, an object may tip: at 2.6 cm 2 cm cylinders stayed upright (4 of 4) but 1.75 cm ones
 # and 3.5 cm boxes fell, so the higher stroke is kept for objects reaching 2.6 cm ahead or more.
