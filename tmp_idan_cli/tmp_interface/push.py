@@ -44,9 +44,10 @@ NARROWEST_FACE = {Arm.LEFT: 0.0, Arm.RIGHT: 0.03}
 PUSH_HEIGHTS = (0.012, 0.03)
 TIP_DEPTH = 0.004  # the fingertips below the gripper frame: where they meet the object
 # Pushed higher above the table than this times how far it reaches ahead of its centre along
-# the push, an object may tip: at 2.6 cm 2 cm cylinders stayed upright (4 of 4) but 1.75 cm ones
-# and 3.5 cm boxes fell, so the higher stroke is kept for objects reaching 2.6 cm ahead or more.
-TIP_RATIO = 1.0
+# the push, an object may tip: at 2.6 cm 1.96-2 cm cylinders stayed upright (6 of 6, two of them
+# on side-only-64) but 1.71-1.75 cm ones and 3.5 cm boxes (1.75 cm ahead) fell, so the higher
+# stroke is kept for objects reaching 1.93 cm ahead or more.
+TIP_RATIO = 1.35
 # Upright first; then leaning 0.5 rad (29 degrees) toward the push: upright, the hand above the
 # low fingertips meets the top of an object taller than about 11 cm (no 14 cm object could be
 # pushed); leaning, the right hand pushed all four 14 cm ones it reached without a topple.
