@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from conftest import LIMITS
+from interface_scenes import LIMITS
 from scene_objects import box, cylinder
 
 from tmp_idan_cli.perception.scene_perception import Location
