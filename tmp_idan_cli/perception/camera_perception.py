@@ -200,7 +200,7 @@ class CameraPerception:
                 for oid, one in m.objects.items():
                     if one.at_border:
                         continue
-                    if oid not in found or (one.complete, one.top_pixels) > (found[oid].complete, found[oid].top_pixels):
+                    if oid not in found or self._better(one, found[oid]):
                         found[oid] = one
                 here = self._hidden_from_camera(frame, m.table_z)
                 hidden = here if hidden is None else hidden & here

@@ -53,7 +53,8 @@ TIP_RATIO = 1.35
 # pushed); leaning, the right hand pushed all four 14 cm ones it reached without a topple.
 PUSH_PITCHES = (0.0, 0.5)
 HOVER_HEIGHT = 0.18  # above every object top (0.14 m): the hand descends straight down from here
-MIN_TRAVEL = 0.5 * PUSH_DISTANCE  # less than this and the push did not free anything (half the stroke)
+MIN_TRAVEL_SHARE = 0.5  # of its stroke: an object pushed less did not move out of anything's way
+MIN_TRAVEL = MIN_TRAVEL_SHARE * PUSH_DISTANCE  # a full stroke's
 CLEARANCE = 0.004  # kept between the pushed object's outline and any other along the push
 SWEEP_STEP = 0.005  # the push's sweep is checked at this spacing
 CORRIDOR_HALF_WIDTH = 0.05  # the strip from the target toward the robot its grasps come through
@@ -240,10 +241,11 @@ def _push_plans(tk: MotionToolkit, arm: Arm, oid: str, obstacles: set[str]) -> l
             if face_across(fp, d) < NARROWEST_FACE[arm]:
                 continue
             # the hand starts behind the outline: for a box, where its far side meets the push line
-            back = _reach_back(fp, d) + CONTACT_GAP + PUSHER_HALF_DEPTH[arm]
+            ahead = _reach_back(fp, d)
+            back = ahead + CONTACT_GAP + PUSHER_HALF_DEPTH[arm]
             start_xy = (obj_xy[0] - d[0] * back, obj_xy[1] - d[1] * back)
             end_xy = (start_xy[0] + d[0] * (CONTACT_GAP + distance), start_xy[1] + d[1] * (CONTACT_GAP + distance))
-            plan = _first_stroke(tk, arm, oid, d, start_xy, end_xy, _reach_back(fp, d), start_q, obstacles)
+            plan = _first_stroke(tk, arm, oid, d, start_xy, end_xy, ahead, start_q, obstacles)
             if plan is not None:
                 plans.append(replace(plan, distance=distance))
             if len(plans) >= MAX_PLANNED:
@@ -334,7 +336,7 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, pp: PushPlan, path) -> 
     travel = math.dist(before[:2], o.position[:2])
     if o.location is not Location.TABLE:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the push left {oid} {o.location.value}")
-    if travel < 0.5 * pp.distance:
+    if travel < MIN_TRAVEL_SHARE * pp.distance:
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the push moved {oid} only {100 * travel:.1f} cm")
     heading = math.degrees(math.atan2(pp.direction[1], pp.direction[0]))
     return acknowledge(AckStatus.SUCCESS, task, ep, f"pushed {oid} {100 * travel:.1f} cm toward {heading:.0f} deg")
