@@ -22,9 +22,10 @@ the other view; the table hidden from both views is where an unseen target may s
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Iterator
 
 from tmp_idan_cli.perception.hand_views import link_view
 from tmp_idan_cli.perception.head_camera import HeadCamera
@@ -93,6 +94,20 @@ class CameraPerception:
     @property
     def under_board(self) -> bool:
         return self.scene.shelf_board is not None
+
+    def use_hand_look(self, look: Callable[[Arm], AbstractContextManager[bool]], problems: Callable[[], list[str]]) -> None:
+        """The TMP interface's look (it moves an arm to its look pose, for the duration) and why the
+        last looks could not be taken."""
+        self.hand_look, self.look_problems = look, problems
+
+    @contextlib.contextmanager
+    def looks_paused(self) -> Iterator[None]:
+        """No look while a skill runs (see ``looks_allowed``)."""
+        self.looks_allowed = False
+        try:
+            yield
+        finally:
+            self.looks_allowed = True
 
     def close(self) -> None:
         self.camera.close()

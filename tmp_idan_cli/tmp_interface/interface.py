@@ -53,6 +53,7 @@ class TmpInterface:
         self.scene: Scene = scenario
         self.sim = Simulation(self.scene, window=_gui_window() if gui else None)
         self.perception: Any = None
+        self._hand_look: HandLook | None = None  # the wrist cameras' looks, under a shelf board
         try:
             # The planning copy holds only what perception reports: with the camera, nothing yet.
             measured = perception.mode != "truth"
@@ -68,9 +69,8 @@ class TmpInterface:
                                          limits=self.scene.limits, seed=self.scene.seed, cancel=cancel)
             if getattr(self.perception, "under_board", False):
                 # Under a shelf board perception looks with the wrist cameras: the arms must move.
-                look = HandLook(self.toolkit)
-                self.perception.hand_look = look
-                self.perception.look_problems = lambda: list(look.why.values())
+                look = self._hand_look = HandLook(self.toolkit)
+                self.perception.use_hand_look(look, lambda: list(look.why.values()))
                 self.knowledge.refresh()
             self.knowledge.sync(self.world)
         except BaseException:
@@ -103,15 +103,12 @@ class TmpInterface:
         skill = SKILLS.get(task.skill)
         if skill is None:
             return acknowledge(AckStatus.EXECUTION_FAILED, task, Episode(), f"unknown skill {task.skill!r}")
-        if not getattr(self.perception, "hand_look", None):
+        if self._hand_look is None:
             return self._execute(skill, task)
         # The wrist cameras look after the action, not between its steps (an arm swung away from
         # a just-released object knocked it over); the look sees what the action changed.
-        self.perception.looks_allowed = False
-        try:
+        with self.perception.looks_paused():
             ack = self._execute(skill, task)
-        finally:
-            self.perception.looks_allowed = True
         if ack.executions:
             self.toolkit.refresh()
         return ack
