@@ -129,7 +129,7 @@ class TmpInterface:
     def _reach_test(self, o: ObjectObservation, arm: Arm) -> bool:
         """Some grasp the scene allows has an IK solution, obstacles ignored."""
         seed = self.knowledge.arm_joints(arm)
-        return any(solve_ik(self.world, arm, g.pose, seed) is not None
+        return any(self.toolkit.ik(arm, g.pose, seed) is not None
                    for g in grasp_candidates(o.spec, o.position, o.yaw, arm, GraspAccess.of(self.scene)))
 
     def blockers(self) -> list[str]:

@@ -34,6 +34,10 @@ MAX_BUDGET_DOUBLINGS = 4
 # URDF's -1.5707963 after a side grasp beneath a shelf board): the planner would reject such a
 # start as outside the limits, with no check made.  Values this close are clamped onto the limit.
 LIMIT_TOLERANCE = 1e-3
+# IK answers kept: the same solve is asked again and again with the arm where it stands (the reach
+# test, the blocker analysis and the pick all solve each grasp of an object from the arm's joints);
+# 50,000 answers are a few MB, more than a 64-object run asks between two moves.
+IK_MEMORY = 50_000
 
 
 @dataclass
@@ -60,6 +64,9 @@ class MotionToolkit:
         # Where each object stood when last picked (x, y, surface z): a failed place puts it back.
         self.picked_from: dict[str, tuple[float, float, float]] = {}
         self.grasp_failures = GraspFailureMemory(kb)  # picks with no collision-free grasp, and why
+        # (arm, seed, pose) -> IK's answer: it depends on nothing else (the other arm and the
+        # fingers are outside the chain; checked bit for bit), so a repeat is a look-up
+        self._ik_answers: dict[tuple[object, ...], Config | None] = {}
 
     # ----- perception -> model --------------------------------------------------------------------
     def refresh(self) -> None:
@@ -68,7 +75,13 @@ class MotionToolkit:
 
     # ----- geometry -------------------------------------------------------------------------------
     def ik(self, arm: Arm, pose: Pose, seed: Sequence[float] | None = None) -> Config | None:
-        return solve_ik(self.world, arm, pose, seed)
+        start = tuple(seed) if seed is not None else self.world.arm_config(arm)
+        key = (arm, start, tuple(pose[0]), tuple(pose[1]))
+        if key not in self._ik_answers:
+            if len(self._ik_answers) >= IK_MEMORY:
+                self._ik_answers.clear()
+            self._ik_answers[key] = solve_ik(self.world, arm, pose, start)
+        return self._ik_answers[key]
 
     def valid(self, arm: Arm, q: Sequence[float], ignored: frozenset[int] = frozenset()) -> bool:
         with self.world.saved():
