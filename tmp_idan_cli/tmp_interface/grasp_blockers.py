@@ -2,16 +2,20 @@
 
 For an object, every arm's grasps with IK (the other objects ignored, the table and the robot not)
 give a densified approach (pre-grasp → grasp, hand allowed to touch the object) and lift (object
-carried).  The objects those configurations penetrate are the grasp's blocker set, the input of
-``knowledge/blocking.py``.  IK is the expensive part and depends only on the object's pose, so the
-motions are cached per object pose; the sets also depend on where the others stand, so they are
-cached per configuration of the table.  Collision queries only: nothing is planned or executed.
+carried).  The table objects those configurations penetrate are the grasp's blocker set, the input
+of ``knowledge/blocking.py``.  IK is the expensive part and depends only on the object's pose, so
+the motions are cached per object pose; the sets also depend on where the others stand, so they
+are cached per configuration of the table, and each motion's sweep is carried over to a new
+configuration where no moved object can be in its way (``sweep_reuse.py``).  Collision queries
+only: nothing is planned or executed.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Sequence
+
+import numpy as np
 
 from tmp_idan_cli.motion.path_check import densify
 from tmp_idan_cli.motion.protocol import resolution_of
@@ -20,6 +24,7 @@ from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
 from tmp_idan_cli.tmp_interface.pick import grasp_plans
 from tmp_idan_cli.tmp_interface.motions import Config, MotionToolkit
+from tmp_idan_cli.tmp_interface.sweep_reuse import HandState, Placement, Sweep, stacked
 
 if TYPE_CHECKING:
     from tmp_idan_cli.world.transforms import Pose
@@ -29,6 +34,7 @@ GRASPS_PER_ARM = 12  # grasps per arm and object, nearest first: 8 left clutter-
 # execution, is 3x the IK), joint-space densified between them; objects are >= 3 cm wide.
 LINE_STEP = 0.03
 LINE_MAX_JOINT_JUMP = 0.5  # rad between waypoints 3 cm apart: more means IK flipped branch
+PARKED = ((0.0, 0.0, -20.0), (0.0, 0.0, 0.0, 1.0))  # far below the floor, where nothing is
 
 
 @dataclass(frozen=True)
@@ -50,6 +56,12 @@ class GraspBlockerCache:
         self._motions: dict[tuple[str, tuple[float, ...]], tuple[GraspMotion, ...]] = {}
         self._sets: dict[tuple[str, tuple[object, ...]], tuple[frozenset[str], ...]] = {}
         self._configuration: tuple[object, ...] = ()
+        # (object, its rounded pose, motion index) -> the motion's last sweep
+        self._sweeps: dict[tuple[str, tuple[float, ...], int], Sweep] = {}
+        self._placements: dict[str, Placement] = {}
+        self._on_table: frozenset[str] = frozenset()
+        self._hands: dict[Arm, HandState] = {}
+        self.sweeps_reused = 0  # how many sweeps were carried over rather than swept again
 
     def begin(self) -> list[str]:
         """Read the current configuration (call before a round of queries); the objects on the table."""
@@ -59,7 +71,11 @@ class GraspBlockerCache:
                                     for oid, o in sorted(objects.items()))
         if len(self._sets) > 4096:  # old configurations never come back often enough to keep
             self._sets.clear()
-        return [oid for oid, o in sorted(objects.items()) if o.location is Location.TABLE]
+        self._placements = {oid: (where, pose) for oid, where, pose in self._configuration}  # type: ignore[misc]
+        on_table = [oid for oid, o in sorted(objects.items()) if o.location is Location.TABLE]
+        self._on_table = frozenset(on_table)
+        self._hands = self._hand_states()
+        return on_table
 
     @property
     def configuration(self) -> tuple[object, ...]:
@@ -69,8 +85,25 @@ class GraspBlockerCache:
     def blockers_of(self, object_id: str) -> tuple[frozenset[str], ...]:
         key = (object_id, self._configuration)
         if key not in self._sets:
-            self._sets[key] = tuple(self._in_the_way(object_id, m) for m in self.motions(object_id))
+            self._sets[key] = tuple(self._hits(object_id, i, m) for i, m in enumerate(self.motions(object_id)))
         return self._sets[key]
+
+    def _hits(self, object_id: str, index: int, motion: GraspMotion) -> frozenset[str]:
+        """The table objects in the motion's way: the last sweep carried over, or a new one."""
+        o = self.tk.kb.obj(object_id)
+        key = (object_id, _rounded(o.position, o.yaw), index)
+        last = self._sweeps.get(key)
+        plan = last.recheck(self._placements, self._on_table, self._hands[motion.arm], self.tk.world.object_box) \
+            if last is not None else None
+        if last is None or plan is None:
+            sweep = self._in_the_way(object_id, motion)
+        else:
+            found = self._in_the_way(object_id, motion, plan.configurations).hits & plan.moved \
+                if plan.configurations else frozenset()
+            sweep = Sweep(plan.kept | found, self._placements, last.hand, last.boxes, last.owners)
+            self.sweeps_reused += 1
+        self._sweeps[key] = sweep
+        return sweep.hits
 
     def query_cost(self, object_id: str) -> float:
         """What ``blockers_of`` would cost now, roughly in IK solves: 0 if cached, else about one
@@ -116,20 +149,52 @@ class GraspBlockerCache:
                                              tuple(densify(lift, step))))
         return found
 
-    def _in_the_way(self, object_id: str, m: GraspMotion) -> frozenset[str]:
+    def _in_the_way(self, object_id: str, m: GraspMotion, only: Sequence[int] | None = None) -> Sweep:
+        """The motion swept through the table (``only``: at those configurations, indices along the
+        approach then the lift; the sweep returned then covers only them)."""
         world = self.tk.world
         found: set[str] = set()
+        boxes: list[tuple[Sequence[float], Sequence[float]]] = []
+        owners: list[int] = []
+        wanted = None if only is None else set(only)
+
+        def check(i: int, q: Config) -> None:
+            nonlocal found
+            if wanted is None or i in wanted:
+                found |= world.colliding_objects(m.arm, q)
+                parts = world.moving_boxes(m.arm)
+                boxes.extend(parts)
+                owners.extend([i] * len(parts))
+
         with world.saved():
+            load = world.held.get(m.arm)
+            if load is not None:
+                # A full hand empties before it picks again: sweep it empty and open, not carrying
+                # its load into the table (which made the sets, and the order, change with every
+                # object held, and no sweep could be carried over while a hand was full).
+                world.detach(m.arm)
+                world.set_object_pose(load, PARKED)
+                world.open_fingers(m.arm)
             with world.touching_allowed(m.arm, object_id):
-                for q in m.approach:
-                    found |= world.colliding_objects(m.arm, q)
-            if m.arm not in world.held:
-                world.set_arm(m.arm, m.lift[0])
-                world.attach(m.arm, object_id)
-                for q in m.lift:
-                    found |= world.colliding_objects(m.arm, q)
+                for i, q in enumerate(m.approach):
+                    check(i, q)
+            world.set_arm(m.arm, m.lift[0])
+            world.attach(m.arm, object_id)
+            for i, q in enumerate(m.lift, start=len(m.approach)):
+                check(i, q)
         found.discard(object_id)
-        return frozenset(found)
+        return Sweep(frozenset(found & self._on_table), self._placements, self._hands[m.arm], stacked(boxes),
+                     np.array(owners, dtype=int))
+
+    def _hand_states(self) -> dict[Arm, HandState]:
+        """What each arm's sweeps depend on besides its joints (``sweep_reuse.HandState``)."""
+        world = self.tk.world
+        with world.saved():
+            touching = frozenset(world.colliding_objects(Arm.LEFT, world.arm_config(Arm.LEFT)))  # as it stands
+        held = world.held
+        return {arm: HandState(tuple(round(v, 3) for v in (world.open_finger_values(arm) if arm in held
+                                                             else world.finger_config(arm))), touching)
+                for arm in Arm}
 
 
 def cartesian_line(tk: MotionToolkit, arm: Arm, start_q: Config, start: Pose, end: Pose) -> list[Config] | None:

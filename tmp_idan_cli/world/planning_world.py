@@ -54,6 +54,7 @@ class PlanningWorld(ClientQueries):
         # first changes it (joints, object poses).  A probe moves one arm and a few objects of 64,
         # and reading and restoring all of them on every probe cost 9 % of a dense run.
         self._saves: list[dict[object, object]] = []
+        self._moving_links: dict[Arm, tuple[int, ...]] = {}
         for arm in Arm:
             self.set_arm(arm, bm.home(arm))
             self.open_fingers(arm)
@@ -107,8 +108,11 @@ class PlanningWorld(ClientQueries):
                                         physicsClientId=self.client)
 
     def open_fingers(self, arm: Arm) -> None:
+        self.set_fingers(arm, self.open_finger_values(arm))
+
+    def open_finger_values(self, arm: Arm) -> tuple[float, float]:
         a, b = self.ix.finger_joints(arm)
-        self.set_fingers(arm, (self.ix.upper[a], self.ix.lower[b]))
+        return (self.ix.upper[a], self.ix.lower[b])
 
     def finger_config(self, arm: Arm) -> tuple[float, ...]:
         states = self.p.getJointStates(self.robot, list(self.ix.finger_joints(arm)), physicsClientId=self.client)
@@ -250,6 +254,30 @@ class PlanningWorld(ClientQueries):
                 if (mine == self.robot or mine in held_bodies) and other in self._object_of_body and other not in held_bodies:
                     found.add(self._object_of_body[other])
         return found
+
+    def moving_boxes(self, arm: Arm) -> list[tuple[Sequence[float], Sequence[float]]]:
+        """The boxes of the arm's links and of what it carries, as they stand (for sweep reuse)."""
+        p, c = self.p, self.client
+        boxes = [p.getAABB(self.robot, link, physicsClientId=c) for link in self._shaped_links(arm)]
+        held = self._held.get(arm)
+        if held is not None:
+            boxes.append(p.getAABB(held.body, physicsClientId=c))
+        return boxes
+
+    def object_box(self, object_id: str) -> tuple[Sequence[float], Sequence[float]]:
+        return self.p.getAABB(self.bodies.objects[object_id], physicsClientId=self.client)
+
+    def _shaped_links(self, arm: Arm) -> tuple[int, ...]:
+        """The links the arm's joints move that have a collision shape (read once)."""
+        if arm not in self._moving_links:
+            moved = {self.ix.arm_joints(arm)[0]}
+            for link in sorted(self.ix.parent_link):  # a child's index is above its parent's
+                if self.ix.parent_link[link] in moved:
+                    moved.add(link)
+            self._moving_links[arm] = tuple(
+                link for link in sorted(moved)
+                if self.p.getCollisionShapeData(self.robot, link, physicsClientId=self.client))
+        return self._moving_links[arm]
 
     def object_bodies(self, object_ids: Iterable[str]) -> frozenset[int]:
         return frozenset(self.bodies.objects[o] for o in object_ids if o in self.bodies.objects)
