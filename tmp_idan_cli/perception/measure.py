@@ -30,6 +30,14 @@ ABOVE_TABLE = 0.005  # m: points lower than this above the table are the table
 OCCLUSION_STEP = 0.01  # m nearer to the camera: a neighbour pixel that hides part of the face
 SIDE_TOP_PERCENTILE = 99.5  # where the search for the top face starts in a side view (95 was 2.4 mm low)
 BASE_TOLERANCE = 0.001  # m: the top face's thickness without noise; 3 mm took in a row of the side wall (+0.8 mm)
+# The tiny renderer draws a cylinder larger than the body it stands for: PyBullet tessellates it as
+# the hull of a 32-gon prism swollen by a 1 mm collision margin, sampled in 42 directions (boxes
+# keep their margin inside and are drawn to size).  Measured on known cylinders (radius 12-20 mm,
+# 0.3-0.5 m away, no noise): from the side the fitted radius is 0.55-0.72 mm too large, median
+# 0.60; the top face is 0.84-0.89 mm too high from above and from the side.  The camera is
+# calibrated for it, as a real depth camera is against known objects.
+RENDERED_CYLINDER_SIDE_SWELL = 0.0006
+RENDERED_CYLINDER_TOP_SWELL = 0.00085
 
 
 class NoTableInView(TmpIdanError):
@@ -147,6 +155,7 @@ def _measure_segment(camera: HeadCamera, frame: Frame, crop: tuple[slice, slice]
     complete = not cut.any() and not at_border
     height = top_z - table_z
     if shape == "cylinder":
+        height -= RENDERED_CYLINDER_TOP_SWELL
         edges = outline & ~cut
         if int(edges.sum()) < 8:
             edges = outline
@@ -176,7 +185,8 @@ def _measure_from_the_side(camera: HeadCamera, frame: Frame, crop: tuple[slice, 
     height = top_z - table_z
     if shape == "cylinder":
         circle = fit_circle(points[sides][:, :2])
-        return Measurement(oid, shape, circle.center, height, radius=circle.radius,
+        return Measurement(oid, shape, circle.center, height - RENDERED_CYLINDER_TOP_SWELL,
+                           radius=circle.radius - RENDERED_CYLINDER_SIDE_SWELL,
                            top_pixels=int(sides.sum()), complete=complete, at_border=at_border)
     rect = min_area_rectangle(points[solid][:, :2])
     return Measurement(oid, shape, rect.center, height, size=rect.size, yaw=rect.yaw,
