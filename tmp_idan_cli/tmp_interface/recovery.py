@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+from typing import Iterator
 
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
@@ -82,7 +83,8 @@ def retreat_to_home(tk: MotionToolkit, ep: Episode, arm: Arm) -> None:
     """
     _out_from_beneath_board(tk, ep, arm)
     q = tk.kb.arm_joints(arm)
-    up = tk.line(arm, q, tk.world.gripper_pose(arm), lifted(tk.world.gripper_pose(arm), RETREAT_HEIGHT))
+    with _touching_what_it_touches(tk, arm):
+        up = tk.line(arm, q, tk.world.gripper_pose(arm), lifted(tk.world.gripper_pose(arm), RETREAT_HEIGHT))
     if up is not None:
         tk.execute(ep, arm, up, slow=True)
         tk.refresh()
@@ -113,10 +115,28 @@ def _out_from_beneath_board(tk: MotionToolkit, ep: Episode, arm: Arm) -> None:
     with contextlib.ExitStack() as stack:
         if near is not None and math.dist(near.position[:2], (x, y)) < RELEASED_REACH:
             stack.enter_context(tk.world.touching_allowed(arm, near.id))
+        stack.enter_context(_touching_what_it_touches(tk, arm))
         back = tk.line(arm, tk.kb.arm_joints(arm), ((x, y, z), orn), ((x + bx * d, y + by * d, z), orn))
     if back is not None:
         tk.execute(ep, arm, back, slow=True)
         tk.refresh()
+
+
+@contextlib.contextmanager
+def _touching_what_it_touches(tk: MotionToolkit, arm: Arm) -> Iterator[None]:
+    """Let the open hand touch the objects it is already in, for the moves that take it away.
+
+    An object can come to rest against the fingers as they let go (shelf-30 with the camera: a
+    box knocked off the shelf's edge leant on the left hand, 5-8 mm into it in the planning copy):
+    from that start every query failed on its first check, and the arm stayed there for the rest
+    of the run.  Backing out and up with the contact allowed frees it.
+    """
+    with tk.world.saved():
+        touched = tk.world.touched_by_hand(arm, tk.kb.arm_joints(arm)) or set()
+    with contextlib.ExitStack() as stack:
+        for oid in sorted(touched):
+            stack.enter_context(tk.world.touching_allowed(arm, oid))
+        yield
 
 
 def slipped(tk: MotionToolkit, ep: Episode, task: Task) -> Acknowledgement:

@@ -251,6 +251,19 @@ class PlanningWorld(ClientQueries):
                     found.add(self._object_of_body[other])
         return found
 
+    def touched_by_hand(self, arm: Arm, q: Sequence[float]) -> set[str] | None:
+        """The objects only the arm's hand (gripper and fingers) penetrates at ``q``; None if any
+        other part of the robot, or a carried object, collides there (no allowance would free it)."""
+        hand = self.ix.hand_links(arm)
+        touched: set[str] = set()
+        for cp in self.contacts_at(arm, q):
+            a, b, link_a, link_b = cp[1], cp[2], cp[3], cp[4]
+            mine, link, other = (a, link_a, b) if a == self.robot else (b, link_b, a)
+            if mine != self.robot or link not in hand or other not in self._object_of_body:
+                return None
+            touched.add(self._object_of_body[other])
+        return touched
+
     def object_bodies(self, object_ids: Iterable[str]) -> frozenset[int]:
         return frozenset(self.bodies.objects[o] for o in object_ids if o in self.bodies.objects)
 
