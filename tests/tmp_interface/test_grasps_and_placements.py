@@ -8,16 +8,22 @@ import pytest
 
 from scene_objects import box, cylinder, region
 
+from tmp_idan_cli.robot.baxter import SHOULDER_XY
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import SHELF_RISE
 from tmp_idan_cli.tmp_interface.grasps import (
     LIFT_HEIGHT,
+    PITCHED_GRASP_BELOW_TOP,
+    PITCHED_SIDE_DESCENT,
     PRE_GRASP_BACKOFF,
     SHELF_EXIT_TURNS,
     SIDE_HEADINGS,
+    SIDE_SPAN,
+    TABLE_HEADING_STEP,
     TOP_DEPTH,
     GraspAccess,
     grasp_candidates,
+    side_grasps,
     top_grasps,
 )
 from tmp_idan_cli.tmp_interface.placements import (
@@ -49,11 +55,37 @@ def test_cylinder_gets_top_grasps_at_several_yaws_and_side_grasps() -> None:
         assert abs(g.lift_pose[0][2] - g.pose[0][2] - LIFT_HEIGHT) < 1e-9
 
 
-def test_side_grasps_are_horizontal_with_fingers_across() -> None:
-    for g in grasp_candidates(CYL, CENTER, 0.0, Arm.RIGHT):
-        if g.kind == "side":
-            assert abs(axis(g.pose[1], 2)[2]) < 1e-9
-            assert abs(axis(g.pose[1], 1)[2]) < 1e-9
+def test_side_grasps_close_horizontally_approaching_level_or_descending() -> None:
+    sides = [g for g in grasp_candidates(CYL, CENTER, 0.0, Arm.RIGHT) if g.kind == "side"]
+    level = [g for g in sides if g.descent == 0.0]
+    descending = [g for g in sides if g.descent > 0.0]
+    assert level and len(descending) == len(level)
+    for g in sides:
+        assert abs(axis(g.pose[1], 1)[2]) < 1e-9  # the fingers close horizontally, across the object
+        assert abs(axis(g.pose[1], 2)[2] + math.sin(g.descent)) < 1e-9
+        a = axis(g.pose[1], 2)
+        assert abs(math.atan2(a[1], a[0]) - g.heading) < 1e-9
+    top = CENTER[2] + CYL.height / 2
+    for g in descending:
+        assert g.descent == PITCHED_SIDE_DESCENT
+        # the pads' centre (behind the gripper frame along the approach) is on the object's axis, high on it
+        a = g.approach
+        pads = tuple(p - a[i] * 0.015 for i, p in enumerate(g.pose[0]))
+        assert math.dist(pads[:2], CENTER[:2]) < 1e-9 and abs(pads[2] - (top - PITCHED_GRASP_BELOW_TOP)) < 1e-9
+        assert g.pre_pose[0][2] > g.pose[0][2] + 0.05  # backed off up the approach, above the neighbours
+
+
+def test_open_table_side_headings_lie_on_the_tables_grid_around_the_radial() -> None:
+    for arm, y in ((Arm.LEFT, -0.1), (Arm.RIGHT, 0.05)):
+        sides = [g for g in grasp_candidates(cylinder("c", (0.7, y)), (0.7, y, -0.04), 0.0, arm) if g.kind == "side"]
+        headings = {round(g.heading, 9) for g in sides}
+        sx, sy = (0.064, 0.259) if arm is Arm.LEFT else (0.064, -0.259)
+        radial = math.atan2(y - sy, 0.7 - sx)
+        assert 0.0 in headings  # straight along the table's depth, down a lane between columns
+        for h in headings:
+            assert abs(h / TABLE_HEADING_STEP - round(h / TABLE_HEADING_STEP)) < 1e-6
+            assert abs(h - radial) <= SIDE_SPAN + 1e-9
+        assert len(headings) == 10  # 150 degrees of span on a 15-degree grid
 
 
 def test_a_box_too_wide_for_the_right_gripper_is_only_taken_across_its_narrow_side() -> None:
@@ -108,7 +140,7 @@ def test_side_only_access_offers_no_top_grasp() -> None:
 
 
 def test_side_headings_span_the_radial_with_a_roll_for_each() -> None:
-    sides = [g for g in grasp_candidates(CYL, CENTER, 0.0, Arm.LEFT) if g.kind == "side"]
+    sides = side_grasps(CYL, CENTER, 0.0, Arm.LEFT, SHOULDER_XY[Arm.LEFT])  # around the radial: shelves, handovers
     headings = sorted({round(g.heading, 6) for g in sides})
     assert len(headings) == len(SIDE_HEADINGS)
     assert max(headings) - min(headings) > math.radians(140)
@@ -119,7 +151,7 @@ def test_side_headings_span_the_radial_with_a_roll_for_each() -> None:
 def test_beneath_a_board_grasps_are_side_ones_carried_out_before_the_lift() -> None:
     for arm in Arm:
         grasps = grasp_candidates(CYL, CENTER, 0.0, arm, GraspAccess(board=BOARD))
-        assert grasps and all(g.kind == "side" for g in grasps)
+        assert grasps and all(g.kind == "side" and g.descent == 0.0 for g in grasps)  # level beneath it
         for g in grasps:
             raised, out, lift = g.lift_waypoints
             assert abs(raised[0][2] - g.pose[0][2] - SHELF_RISE) < 1e-9  # a small rise first
@@ -133,8 +165,8 @@ def test_beneath_a_board_grasps_are_side_ones_carried_out_before_the_lift() -> N
             assert all(p[0][2] + CYL.height / 2 < BOARD.bottom for p in g.lift_waypoints[:2])
         # each grasp leaves straight back along its approach first, then slanted to either side
         # (a hand near the body may not back straight out: no IK past x 0.68 on shelf-30)
-        open_table = [g for g in grasp_candidates(CYL, CENTER, 0.0, arm) if g.kind == "side"]
-        assert len(grasps) == len(SHELF_EXIT_TURNS) * len(open_table)
+        level = side_grasps(CYL, CENTER, 0.0, arm, SHOULDER_XY[arm])
+        assert len(grasps) == len(SHELF_EXIT_TURNS) * len(level)
         for i, g in enumerate(grasps):
             raised, out, _ = g.lift_waypoints
             way = math.atan2(out[0][1] - raised[0][1], out[0][0] - raised[0][0])

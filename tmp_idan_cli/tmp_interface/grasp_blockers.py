@@ -19,7 +19,7 @@ from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
 from tmp_idan_cli.tmp_interface.pick import grasp_plans
-from tmp_idan_cli.tmp_interface.motions import Config, MotionToolkit
+from tmp_idan_cli.tmp_interface.motions import Config, MotionToolkit, joint_distance
 
 if TYPE_CHECKING:
     from tmp_idan_cli.world.transforms import Pose
@@ -98,7 +98,11 @@ class GraspBlockerCache:
         found = []
         for arm in Arm:
             step = resolution_of(world.space(arm))
-            for gp in grasp_plans(tk, object_id, arm, ignored=others)[: self.grasps_per_arm]:
+            # nearest the arm first whether level or descending (the pick tries level ones first, but
+            # on a columns table the descending ones are those that pass: the relation must see them)
+            plans = sorted(grasp_plans(tk, object_id, arm, ignored=others),
+                           key=lambda gp: (gp.grasp.kind != "top", joint_distance(gp.q_pre, tk.kb.arm_joints(arm))))
+            for gp in plans[: self.grasps_per_arm]:
                 # The same straight Cartesian moves the pick skill makes (a joint-space line
                 # between far configurations swings the hand through objects the pick never meets).
                 approach = cartesian_line(tk, arm, gp.q_pre, gp.grasp.pre_pose, gp.grasp.pose)

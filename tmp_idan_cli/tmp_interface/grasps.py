@@ -49,9 +49,28 @@ TOP_YAWS = 12  # finger-axis headings tried for symmetric objects, over half a t
 # set) left dense rows with no reachable side grasp that passed between the neighbours.
 NEAR_RADIAL = math.radians(20)  # near the radial either roll may be the one that reaches (measured)
 SIDE_HEADINGS = tuple(math.radians(d) for d in (0, -15, 15, -30, 30, -45, 45, -60, 60, -75, 75))
+# On an open table the same span is tried on the table's own 15-degree grid (0 = straight away from
+# the robot) rather than around the radial: generated clutter stands in rows and columns along the
+# table's axes, and only a hand lined up with them passes between neighbours (a cylinder's fingers,
+# 11 cm long, sweep sideways by 11 cm x sin(offset): 15 degrees off the lane, 2.8 cm, into the next
+# column).  Measured with the descending grasps on the 20-object columns table above: around the
+# radial, stuck after 12 removals; on the table's grid, the target free after 4.
+TABLE_HEADING_STEP = math.radians(15)
+SIDE_SPAN = math.radians(75)
 # A horizontal hand's wrist reaches about 6 cm below its axis: lower side grasps put it into the
 # table (measured: 8 mm deep at 5.3 cm on a 9.6 cm box, clear at 6.5 cm).
 LOWEST_SIDE_GRASP = 0.065
+# Side grasps whose approach also descends this far below the horizontal, fingers still closing
+# horizontally across the object: a horizontal hand holds its wrist (a 12 cm cylinder in the URDF)
+# and gripper base (10 cm across the fingers) at the objects' height, 8-33 cm behind the grasp, so
+# on a `columns` table (columns 6.3 cm apart) they run into the neighbouring columns, the forearm
+# meets the table's front edge, and near the body (x <= 0.6) no horizontal hand has IK at all.
+# Measured on a 20-object columns table (bench seed 1364294378), greedy removals on the planning
+# world: horizontal only, stuck after 4 removals; descending 20 degrees, the target free after 11;
+# 35 degrees, after 4 (the wrist then rides above the neighbours' tops).
+PITCHED_SIDE_DESCENT = math.radians(35)
+# a descending hand grips near the top, where its wrist is highest: the pads' centre this far below it
+PITCHED_GRASP_BELOW_TOP = 0.03
 SHELF_EXIT_MARGIN = 0.03  # a carried object leaves the board's footprint by this much before it lifts
 # Out from under the board nothing stands in front of the shelf: a short lift frees the object from
 # the shelf's edge, and the motion planner does the rest (a full LIFT_HEIGHT there put the left
@@ -93,12 +112,14 @@ class Grasp:
     heading: float  # the finger axis (top) or the approach (side) heading, for the record
     lift_via: tuple[Pose, ...] = ()  # waypoints between the grasp and the lift (out from under a shelf)
     width: float | None = None  # the object's width across the fingers (None: open fully)
+    descent: float = 0.0  # a side grasp's approach below the horizontal, radians (0: horizontal)
 
     def backed_off(self, distance: float) -> Grasp:
         """The same grasp with its pre-grasp ``distance`` back along the approach."""
         a, (x, y, z) = self.approach, self.pose[0]
         pre = ((x - a[0] * distance, y - a[1] * distance, z - a[2] * distance), self.pose[1])
-        return Grasp(self.kind, self.pose, pre, self.lift_pose, self.heading, self.lift_via, self.width)
+        return Grasp(self.kind, self.pose, pre, self.lift_pose, self.heading, self.lift_via, self.width,
+                     self.descent)
 
     @property
     def lift_waypoints(self) -> tuple[Pose, ...]:
@@ -117,13 +138,17 @@ def _top_pose(center: Vec3, top_z: float, depth: float, finger_heading: float) -
     return (center[0], center[1], top_z - depth), quat_from_axes(fx, fy, fz)
 
 
-def _side_pose(center: Vec3, z: float, approach_heading: float, fingers_x_up: bool = False) -> Pose:
-    fz = (math.cos(approach_heading), math.sin(approach_heading), 0.0)
+def _side_pose(center: Vec3, z: float, approach_heading: float, fingers_x_up: bool = False,
+               descent: float = 0.0) -> Pose:
+    fz = (math.cos(approach_heading) * math.cos(descent), math.sin(approach_heading) * math.cos(descent),
+          -math.sin(descent))
     # fingers close horizontally, across the approach; the sign picks the hand's roll
-    fy = (fz[1], -fz[0], 0.0) if fingers_x_up else (-fz[1], fz[0], 0.0)
+    ch, sh = math.cos(approach_heading), math.sin(approach_heading)
+    fy = (sh, -ch, 0.0) if fingers_x_up else (-sh, ch, 0.0)
     fx = (fy[1] * fz[2] - fy[2] * fz[1], fy[2] * fz[0] - fy[0] * fz[2], fy[0] * fz[1] - fy[1] * fz[0])
     # Put the object's axis between the pads, whose centre is a little behind the gripper frame.
-    return (center[0] + fz[0] * PAD_CENTER_BACK, center[1] + fz[1] * PAD_CENTER_BACK, z), quat_from_axes(fx, fy, fz)
+    return ((center[0] + fz[0] * PAD_CENTER_BACK, center[1] + fz[1] * PAD_CENTER_BACK, z + fz[2] * PAD_CENTER_BACK),
+            quat_from_axes(fx, fy, fz))
 
 
 def finger_preshape(arm: Arm, width: float | None, margin: float = 0.0) -> tuple[float, float] | None:
@@ -138,12 +163,13 @@ def finger_preshape(arm: Arm, width: float | None, margin: float = 0.0) -> tuple
     return (travel, -travel)  # the left finger opens toward +, the right toward - (URDF limits)
 
 
-def _with_pre_and_lift(kind: Literal["top", "side"], pose: Pose, heading: float, width: float | None = None) -> Grasp:
+def _with_pre_and_lift(kind: Literal["top", "side"], pose: Pose, heading: float, width: float | None = None,
+                       descent: float = 0.0) -> Grasp:
     a = axis(pose[1], 2)
     pre = ((pose[0][0] - a[0] * PRE_GRASP_BACKOFF, pose[0][1] - a[1] * PRE_GRASP_BACKOFF,
             pose[0][2] - a[2] * PRE_GRASP_BACKOFF), pose[1])
     lift = ((pose[0][0], pose[0][1], pose[0][2] + LIFT_HEIGHT), pose[1])
-    return Grasp(kind, pose, pre, lift, heading, width=width)
+    return Grasp(kind, pose, pre, lift, heading, width=width, descent=descent)
 
 
 def exit_distance(x: float, y: float, dx: float, dy: float, board: ShelfBoard, margin: float) -> float:
@@ -227,10 +253,14 @@ def _rolls(arm: Arm, offset: float) -> tuple[bool, ...]:
 
 def side_grasps(spec: SceneObject, center: Vec3, yaw: float, arm: Arm, shoulder_xy: tuple[float, float],
                 height_fraction: float = 0.55, headings: tuple[float, ...] = SIDE_HEADINGS,
-                grasp_z: float | None = None) -> list[Grasp]:
-    """Horizontal approaches around the shoulder's direction, fingers across the object.
+                grasp_z: float | None = None, descents: tuple[float, ...] = (0.0,),
+                table_aligned: bool = False) -> list[Grasp]:
+    """Approaches around the shoulder's direction, fingers closing horizontally across the object.
 
-    ``headings`` are offsets from the shoulder's radial; a box turns each to its nearest face.
+    ``headings`` are offsets from the shoulder's radial, or with ``table_aligned`` the table's
+    15-degree grid within ``SIDE_SPAN`` of the radial; a box turns each to its nearest face.
+    Each heading is approached horizontally and then descending by each of ``descents`` (radians
+    below the horizontal), the descending ones gripping ``PITCHED_GRASP_BELOW_TOP`` below the top.
     """
     height = spec.full_height
     base_z = center[2] - height / 2
@@ -240,7 +270,15 @@ def side_grasps(spec: SceneObject, center: Vec3, yaw: float, arm: Arm, shoulder_
         return []
     if z + PAD_HALF_LENGTH > base_z + height + 0.01:
         return []
+    # a descending hand grips high (never below the horizontal one's height): its wrist is then highest
+    heights = {d: z if d == 0.0 else max(z, base_z + height - PITCHED_GRASP_BELOW_TOP) for d in descents}
     radial = math.atan2(center[1] - shoulder_xy[1], center[0] - shoulder_xy[0])
+    if table_aligned:
+        # the grid's headings nearest the radial first, as the offsets are
+        grid = (k * TABLE_HEADING_STEP for k in range(-12, 12))
+        aligned = sorted((h for h in grid if abs(_wrap(h - radial)) <= SIDE_SPAN + 1e-9),
+                         key=lambda h: (abs(_wrap(h - radial)), h))
+        headings = tuple(_wrap(h - radial) for h in aligned)
     out = []
     seen: set[tuple[float, bool]] = set()
     for d in headings:
@@ -260,7 +298,9 @@ def side_grasps(spec: SceneObject, center: Vec3, yaw: float, arm: Arm, shoulder_
         for up in _rolls(arm, _wrap(heading - radial)):
             if (round(heading, 6), up) not in seen:
                 seen.add((round(heading, 6), up))
-                out.append(_with_pre_and_lift("side", _side_pose(center, z, heading, up), heading, width))
+                for d in descents:
+                    out.append(_with_pre_and_lift("side", _side_pose(center, heights[d], heading, up, d), heading,
+                                                  width, d))
     return out
 
 
@@ -270,7 +310,10 @@ def grasp_candidates(spec: SceneObject, center: Vec3, yaw: float, arm: Arm,
     out = top_grasps(spec, center, yaw, arm) if access.top else []
     if access.side:
         board = access.board
-        sides = side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm])
-        out += sides if board is None or not board.covers(center[0], center[1], spec.footprint_radius) else [
-            under_board(g, spec, center, board, turn) for g in sides for turn in SHELF_EXIT_TURNS]
+        if board is None or not board.covers(center[0], center[1], spec.footprint_radius):
+            out += side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm], descents=(0.0, PITCHED_SIDE_DESCENT),
+                               table_aligned=True)
+        else:  # beneath the board the hand stays horizontal, and carries the object out before it lifts
+            out += [under_board(g, spec, center, board, turn)
+                    for g in side_grasps(spec, center, yaw, arm, SHOULDER_XY[arm]) for turn in SHELF_EXIT_TURNS]
     return out

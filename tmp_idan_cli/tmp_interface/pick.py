@@ -70,7 +70,8 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
                 if q_pre is not None and clear(q_pre):
                     plans.append(GraspPlan(grasp, q_grasp, q_pre))
                     break
-    return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", joint_distance(start, gp.q_pre)))
+    # top grasps first, then horizontal side grasps, then descending ones; nearest the arm first among each
+    return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", gp.grasp.descent, joint_distance(start, gp.q_pre)))
 
 
 def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm,
@@ -137,6 +138,13 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
     o = tk.kb.obj(oid)
     tk.picked_from[oid] = (o.position[0], o.position[1], o.position[2] - o.spec.full_height / 2)
     if not tk.approach_and_close(ep, arm, path, approach, oid, gp.fingers(arm)):
+        # Back out the way the hand came and go home: left among the objects, the arm made every
+        # later query of both arms fail (a 20-object columns table: 4 idle graphs, then no_feasible_state).
+        from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
+
+        tk.execute(ep, arm, approach[::-1], slow=True)
+        tk.refresh()
+        retreat_to_home(tk, ep, arm)
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the fingers closed on nothing: {oid} moved")
     if tk.faults.strikes("grasp_miss"):
         # Injected: the fingers slid off; the hand opens and backs away, the object stays put.
