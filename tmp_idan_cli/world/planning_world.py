@@ -251,6 +251,23 @@ class PlanningWorld(ClientQueries):
                     found.add(self._object_of_body[other])
         return found
 
+    def objects_within(self, arm: Arm, q: Sequence[float], distance: float, near: Sequence[float],
+                       reach: float, exclude: Iterable[str] = ()) -> set[str]:
+        """Objects standing within ``reach`` (xy) of ``near`` that the robot comes closer to than ``distance``
+        with the arm at ``q`` (a clearance check: ``getClosestPoints``, one query per object, so only nearby ones)."""
+        self.set_arm(arm, q)
+        skip = set(exclude)
+        found = set()
+        for oid, body in self.bodies.objects.items():
+            if oid in skip:
+                continue
+            (x, y, _), _ = self.p.getBasePositionAndOrientation(body, physicsClientId=self.client)
+            if (x - near[0]) ** 2 + (y - near[1]) ** 2 > reach ** 2:
+                continue
+            if self.p.getClosestPoints(self.robot, body, distance, physicsClientId=self.client):
+                found.add(oid)
+        return found
+
     def object_bodies(self, object_ids: Iterable[str]) -> frozenset[int]:
         return frozenset(self.bodies.objects[o] for o in object_ids if o in self.bodies.objects)
 
