@@ -129,7 +129,7 @@ def test_arm_space_implements_the_motion_protocol(world) -> None:  # type: ignor
     assert space.is_valid(bm.home(Arm.LEFT))
 
 
-def test_objects_within_a_clearance_are_found_near_the_hand_only(world) -> None:  # type: ignore[no-untyped-def]
+def test_objects_within_a_clearance_of_the_arm_are_found(world) -> None:  # type: ignore[no-untyped-def]
     x, y, _ = world.object_pose("red")[0]  # a 12 cm cylinder, top at z = 0.02
     for gap, near in ((0.003, {"red"}), (0.02, set())):
         # the gripper frame (at the fingertips) above the cylinder's top, ``gap`` from it
@@ -137,6 +137,5 @@ def test_objects_within_a_clearance_are_found_near_the_hand_only(world) -> None:
         assert q is not None
         with world.saved():
             assert world.is_valid(Arm.LEFT, q)
-            assert world.objects_within(Arm.LEFT, q, 0.01, (x, y), 0.35) == near
-            assert world.objects_within(Arm.LEFT, q, 0.01, (x, y), 0.35, exclude=("red",)) == set()
-            assert world.objects_within(Arm.LEFT, q, 0.01, (x + 1.0, y), 0.35) == set()  # too far to ask
+            assert world.objects_within(Arm.LEFT, q, 0.01) == near
+            assert world.objects_within(Arm.LEFT, q, 0.01, exclude=("red",)) == set()

@@ -23,7 +23,6 @@ from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, a
 # off its planned line: at 0.2 mm of planned clearance its fingertip knocked a neighbour over, which
 # toppled two more (20-object columns table).  Its approach keeps this far from every other object.
 DESCENT_CLEARANCE = 0.005
-CLEARANCE_REACH = 0.35  # objects farther than this (xy) from the grasp cannot come near the hand
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
 LIFTED_MARGIN = 0.04  # the object's base must be this far above the table top after the lift
 
@@ -106,10 +105,8 @@ def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm
 
 def _keeps_clear(tk: MotionToolkit, arm: Arm, approach: list[Config], grasp: Grasp, object_id: str) -> bool:
     """Whether the hand stays ``DESCENT_CLEARANCE`` from every object but the grasped one along the approach."""
-    near = grasp.pose[0]
     with tk.world.saved():
-        return not any(tk.world.objects_within(arm, q, DESCENT_CLEARANCE, near, CLEARANCE_REACH, (object_id,))
-                       for q in approach)
+        return not any(tk.world.objects_within(arm, q, DESCENT_CLEARANCE, (object_id,)) for q in approach)
 
 
 def pick(tk: MotionToolkit, task: Task) -> Acknowledgement:

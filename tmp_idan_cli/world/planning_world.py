@@ -251,22 +251,28 @@ class PlanningWorld(ClientQueries):
                     found.add(self._object_of_body[other])
         return found
 
-    def objects_within(self, arm: Arm, q: Sequence[float], distance: float, near: Sequence[float],
-                       reach: float, exclude: Iterable[str] = ()) -> set[str]:
-        """Objects standing within ``reach`` (xy) of ``near`` that the robot comes closer to than ``distance``
-        with the arm at ``q`` (a clearance check: ``getClosestPoints``, one query per object, so only nearby ones)."""
+    def objects_within(self, arm: Arm, q: Sequence[float], distance: float, exclude: Iterable[str] = ()) -> set[str]:
+        """Objects the arm comes closer to than ``distance`` at ``q`` (a clearance check).
+
+        ``getClosestPoints`` costs about a millisecond an object, so only the objects whose bounding
+        boxes overlap the arm's links' (grown by ``distance``) are asked.
+        """
+        p, c = self.p, self.client
         self.set_arm(arm, q)
-        skip = set(exclude)
-        found = set()
-        for oid, body in self.bodies.objects.items():
-            if oid in skip:
-                continue
-            (x, y, _), _ = self.p.getBasePositionAndOrientation(body, physicsClientId=self.client)
-            if (x - near[0]) ** 2 + (y - near[1]) ** 2 > reach ** 2:
-                continue
-            if self.p.getClosestPoints(self.robot, body, distance, physicsClientId=self.client):
-                found.add(oid)
-        return found
+        skip = self.object_bodies(exclude)
+        candidates: set[int] = set()
+        for link in self._arm_links(arm):
+            lo, hi = p.getAABB(self.robot, link, physicsClientId=c)
+            grown = ([v - distance for v in lo], [v + distance for v in hi])
+            for body, _ in p.getOverlappingObjects(*grown, physicsClientId=c) or ():
+                if body in self._object_of_body and body not in skip:
+                    candidates.add(body)
+        return {self._object_of_body[b] for b in candidates
+                if p.getClosestPoints(self.robot, b, distance, physicsClientId=c)}
+
+    def _arm_links(self, arm: Arm) -> list[int]:
+        prefixes = (f"{arm.value}_", bm.finger_link_prefix(arm))
+        return [i for n, i in self.ix.link_index.items() if n.startswith(prefixes)]
 
     def object_bodies(self, object_ids: Iterable[str]) -> frozenset[int]:
         return frozenset(self.bodies.objects[o] for o in object_ids if o in self.bodies.objects)
