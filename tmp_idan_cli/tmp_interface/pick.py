@@ -21,7 +21,9 @@ from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, a
 
 # A descending hand passes just over the neighbours' tops, and in execution the arm sweeps a little
 # off its planned line: at 0.2 mm of planned clearance its fingertip knocked a neighbour over, which
-# toppled two more (20-object columns table).  Its approach keeps this far from every other object.
+# toppled two more (20-object columns table).  Its approach keeps this far from every other object
+# (measured on two 20-object columns tables: 5 mm, both retrieved with nothing fallen; 1 cm, one of
+# them ends no_feasible_state after 8 moved).
 DESCENT_CLEARANCE = 0.005
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
 LIFTED_MARGIN = 0.04  # the object's base must be this far above the table top after the lift
@@ -87,7 +89,7 @@ def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm
     """
     with tk.world.touching_allowed(arm, object_id):
         approach = tk.line(arm, gp.q_pre, gp.grasp.pre_pose, gp.grasp.pose, ignored)
-    if approach is None or (gp.grasp.descent > 0.0 and not _keeps_clear(tk, arm, approach, gp.grasp, object_id)):
+    if approach is None or (gp.grasp.descent > 0.0 and not _keeps_clear(tk, arm, approach, object_id)):
         return None
     with tk.world.saved():
         tk.world.set_arm(arm, approach[-1])
@@ -103,7 +105,7 @@ def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm
     return approach, lift
 
 
-def _keeps_clear(tk: MotionToolkit, arm: Arm, approach: list[Config], grasp: Grasp, object_id: str) -> bool:
+def _keeps_clear(tk: MotionToolkit, arm: Arm, approach: list[Config], object_id: str) -> bool:
     """Whether the hand stays ``DESCENT_CLEARANCE`` from every object but the grasped one along the approach."""
     with tk.world.saved():
         return not any(tk.world.objects_within(arm, q, DESCENT_CLEARANCE, (object_id,)) for q in approach)
