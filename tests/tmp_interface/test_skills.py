@@ -64,9 +64,10 @@ def test_place_without_holding_fails_without_moving(free_scene) -> None:  # type
 
 
 def test_an_object_out_of_reach_is_a_motion_failure_before_any_execution(free_scene) -> None:  # type: ignore[no-untyped-def]
-    # The right arm reaches nothing at the far left: stand g1 on the goal pad's far edge first.
+    # The right arm reaches nothing at the far left: stand g1 on the goal pad's far corner first
+    # (at its far edge, x 0.60, a descending side grasp reaches it; at x 0.64 none has IK).
     sim = free_scene.sim
-    sim.p.resetBasePositionAndOrientation(sim.bodies.objects["g1"], (0.60, 0.66, -0.04), (0, 0, 0, 1),
+    sim.p.resetBasePositionAndOrientation(sim.bodies.objects["g1"], (0.64, 0.665, -0.04), (0, 0, 0, 1),
                                           physicsClientId=sim.client)
     sim.step(30)
     ack = free_scene.execute(Task("pick", "g1", Arm.RIGHT))
