@@ -19,6 +19,12 @@ from tmp_idan_cli.tmp_interface.grasps import (
 )
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge, joint_distance
 
+# A descending hand passes just over the neighbours' tops, and in execution the arm sweeps a little
+# off its planned line: at 0.2 mm of planned clearance its fingertip knocked a neighbour over, which
+# toppled two more (20-object columns table).  Its approach keeps this far from every other object
+# (measured on two 20-object columns tables: 5 mm, both retrieved with nothing fallen; 1 cm, one of
+# them ends no_feasible_state after 8 moved).
+DESCENT_CLEARANCE = 0.005
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
 LIFTED_MARGIN = 0.04  # the object's base must be this far above the table top after the lift
 
@@ -70,7 +76,8 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
                 if q_pre is not None and clear(q_pre):
                     plans.append(GraspPlan(grasp, q_grasp, q_pre))
                     break
-    return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", joint_distance(start, gp.q_pre)))
+    # top grasps first, then horizontal side grasps, then descending ones; nearest the arm first among each
+    return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", gp.grasp.descent, joint_distance(start, gp.q_pre)))
 
 
 def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm,
@@ -82,7 +89,7 @@ def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm
     """
     with tk.world.touching_allowed(arm, object_id):
         approach = tk.line(arm, gp.q_pre, gp.grasp.pre_pose, gp.grasp.pose, ignored)
-    if approach is None:
+    if approach is None or (gp.grasp.descent > 0.0 and not _keeps_clear(tk, arm, approach, object_id)):
         return None
     with tk.world.saved():
         tk.world.set_arm(arm, approach[-1])
@@ -96,6 +103,12 @@ def approach_and_lift(tk: MotionToolkit, gp: GraspPlan, object_id: str, arm: Arm
             lift.extend(leg[1:])
             here = pose
     return approach, lift
+
+
+def _keeps_clear(tk: MotionToolkit, arm: Arm, approach: list[Config], object_id: str) -> bool:
+    """Whether the hand stays ``DESCENT_CLEARANCE`` from every object but the grasped one along the approach."""
+    with tk.world.saved():
+        return not any(tk.world.objects_within(arm, q, DESCENT_CLEARANCE, (object_id,)) for q in approach)
 
 
 def pick(tk: MotionToolkit, task: Task) -> Acknowledgement:
@@ -137,6 +150,13 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
     o = tk.kb.obj(oid)
     tk.picked_from[oid] = (o.position[0], o.position[1], o.position[2] - o.spec.full_height / 2)
     if not tk.approach_and_close(ep, arm, path, approach, oid, gp.fingers(arm)):
+        # Back out the way the hand came and go home: left among the objects, the arm made every
+        # later query of both arms fail (a 20-object columns table: 4 idle graphs, then no_feasible_state).
+        from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
+
+        tk.execute(ep, arm, approach[::-1], slow=True)
+        tk.refresh()
+        retreat_to_home(tk, ep, arm)
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the fingers closed on nothing: {oid} moved")
     if tk.faults.strikes("grasp_miss"):
         # Injected: the fingers slid off; the hand opens and backs away, the object stays put.

@@ -292,6 +292,25 @@ class PlanningWorld(ClientQueries):
             touched.add(self._object_of_body[other])
         return touched
 
+    def objects_within(self, arm: Arm, q: Sequence[float], distance: float, exclude: Iterable[str] = ()) -> set[str]:
+        """Objects the arm comes closer to than ``distance`` at ``q`` (a clearance check).
+
+        ``getClosestPoints`` costs about a millisecond an object, so only the objects whose bounding
+        boxes overlap the arm's links' (grown by ``distance``) are asked.
+        """
+        p, c = self.p, self.client
+        self.set_arm(arm, q)
+        skip = self.object_bodies(exclude)
+        candidates: set[int] = set()
+        for link in self._shaped_links(arm):
+            lo, hi = p.getAABB(self.robot, link, physicsClientId=c)
+            grown = ([v - distance for v in lo], [v + distance for v in hi])
+            for body, _ in p.getOverlappingObjects(*grown, physicsClientId=c) or ():
+                if body in self._object_of_body and body not in skip:
+                    candidates.add(body)
+        return {self._object_of_body[b] for b in candidates
+                if p.getClosestPoints(self.robot, b, distance, physicsClientId=c)}
+
     def object_bodies(self, object_ids: Iterable[str]) -> frozenset[int]:
         return frozenset(self.bodies.objects[o] for o in object_ids if o in self.bodies.objects)
 
