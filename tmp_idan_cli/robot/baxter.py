@@ -50,6 +50,9 @@ GRIPPER_OPENING: Mapping[str, float] = {"left": 0.0577, "right": 0.0462}
 # Each finger travels this far from closed to open (the URDF's prismatic limits).
 FINGER_TRAVEL = 0.020833
 PAD_HALF_LENGTH = 0.021  # the paddle tips' half-extent across the approach
+# The finger tips' half-width across the closing direction, horizontal in a top grasp (the URDF's
+# collision shapes: the left tips are 42 mm boxes, the right ones 16 mm wide meshes).
+PAD_HALF_WIDTH: Mapping[str, float] = {"left": 0.021, "right": 0.008}
 PAD_CENTER_BACK = 0.015  # the pads' centre lies this far behind the gripper frame along the approach
 PAD_BEYOND_TIP = 0.0035  # the paddle tips reach this far past the gripper frame
 # An object must be at most this wide across some horizontal grasp direction to be graspable by

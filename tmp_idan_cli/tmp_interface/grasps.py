@@ -8,7 +8,7 @@ from under the board, and only then lifts.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 from tmp_idan_cli.robot.baxter import (
@@ -93,12 +93,12 @@ class Grasp:
     heading: float  # the finger axis (top) or the approach (side) heading, for the record
     lift_via: tuple[Pose, ...] = ()  # waypoints between the grasp and the lift (out from under a shelf)
     width: float | None = None  # the object's width across the fingers (None: open fully)
+    offset: float = 0.0  # how far the pads are slid along the face from the object's centre (off_centre.py)
 
     def backed_off(self, distance: float) -> Grasp:
         """The same grasp with its pre-grasp ``distance`` back along the approach."""
         a, (x, y, z) = self.approach, self.pose[0]
-        pre = ((x - a[0] * distance, y - a[1] * distance, z - a[2] * distance), self.pose[1])
-        return Grasp(self.kind, self.pose, pre, self.lift_pose, self.heading, self.lift_via, self.width)
+        return replace(self, pre_pose=((x - a[0] * distance, y - a[1] * distance, z - a[2] * distance), self.pose[1]))
 
     @property
     def lift_waypoints(self) -> tuple[Pose, ...]:

@@ -18,6 +18,7 @@ from tmp_idan_cli.tmp_interface.grasps import (
     grasp_candidates,
 )
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge, joint_distance
+from tmp_idan_cli.tmp_interface.off_centre import off_centre_top_grasps
 
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
 LIFTED_MARGIN = 0.04  # the object's base must be this far above the table top after the lift
@@ -47,7 +48,8 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
                 check: bool = True, obstacles: set[str] | None = None) -> list[GraspPlan]:
     """Grasps whose pre-grasp and grasp have IK (collision-free when ``check``), nearest the arm first.
 
-    A pre-grasp without IK or in collision is tried closer in (``SHORT_BACKOFFS``) before the grasp is dropped.
+    A pre-grasp without IK or in collision is tried closer in (``SHORT_BACKOFFS``) before the grasp is dropped;
+    when no centred grasp is left, the off-centre top grasps of a box are tried (off_centre.py).
     Given ``obstacles``, every object a failed check ran into is added to it.
     """
     o = tk.kb.obj(object_id)
@@ -57,19 +59,26 @@ def grasp_plans(tk: MotionToolkit, object_id: str, arm: Arm, *, ignored: frozens
     def clear(q: Config) -> bool:
         return not check or tk.clear(arm, q, ignored, obstacles)
 
-    for g in grasp_candidates(o.spec, o.position, o.yaw, arm, GraspAccess.of(tk.sim.scene)):
-        q_grasp = tk.ik(arm, g.pose, start)
-        if q_grasp is None:
-            continue
-        with preshaped(tk, arm, g):
-            with tk.world.touching_allowed(arm, object_id):
-                if not clear(q_grasp):
-                    continue
-            for grasp in (g, *(g.backed_off(d) for d in SHORT_BACKOFFS)):
-                q_pre = tk.ik(arm, grasp.pre_pose, q_grasp)
-                if q_pre is not None and clear(q_pre):
-                    plans.append(GraspPlan(grasp, q_grasp, q_pre))
-                    break
+    def add(candidates: list[Grasp]) -> None:
+        for g in candidates:
+            q_grasp = tk.ik(arm, g.pose, start)
+            if q_grasp is None:
+                continue
+            with preshaped(tk, arm, g):
+                with tk.world.touching_allowed(arm, object_id):
+                    if not clear(q_grasp):
+                        continue
+                for grasp in (g, *(g.backed_off(d) for d in SHORT_BACKOFFS)):
+                    q_pre = tk.ik(arm, grasp.pre_pose, q_grasp)
+                    if q_pre is not None and clear(q_pre):
+                        plans.append(GraspPlan(grasp, q_grasp, q_pre))
+                        break
+
+    access = GraspAccess.of(tk.sim.scene)
+    add(grasp_candidates(o.spec, o.position, o.yaw, arm, access))
+    if not plans and access.top:
+        # The pads slid along a face hold less of it: only when no centred grasp is clear.
+        add(off_centre_top_grasps(o.spec, o.position, o.yaw, arm))
     return sorted(plans, key=lambda gp: (gp.grasp.kind != "top", joint_distance(start, gp.q_pre)))
 
 
@@ -156,4 +165,5 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
         tk.timed(ep, lambda: sim.release(arm))
         tk.refresh()
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} was not lifted (base at z={base:.3f})")
-    return acknowledge(AckStatus.SUCCESS, task, ep, f"picked {oid} with a {gp.grasp.kind} grasp")
+    off = f", the pads {abs(gp.grasp.offset) * 1000:.0f} mm off its centre" if gp.grasp.offset else ""
+    return acknowledge(AckStatus.SUCCESS, task, ep, f"picked {oid} with a {gp.grasp.kind} grasp{off}")
