@@ -1,8 +1,9 @@
-# boxed-target: the target ringed 6 mm apart by four boxes that no gripper can pick: two long ones
-# (6.5 cm, wider than either hand opens) in front and behind, two short ones beside it whose free
-# faces are blocked by the long ones.  Only pushes help: the planner slides the front box, then the
-# back one, sideways along their length (away from the target's approach), and then picks the
-# target (d = 3, 2 objects pushed; measured in README "Dense clutter").
+# boxed-target: the target ringed 6 mm apart by four boxes that no centred grasp can pick: two long
+# ones (6.5 cm, wider than either hand opens) in front and behind, two short ones beside it whose
+# free faces are blocked by the long ones.  Off-centre top grasps pick the short ones at their free
+# outer ends and the front one at its end, past the target, and then the target (d = 4, 3 stored).
+# Before off-centre grasps only pushes helped: the front box, then the back one, slid sideways
+# along their length (d = 3, 2 pushed; README "Dense clutter").
 domain: ../domains/baxter-clutter.yaml
 seed: 3
 target: t

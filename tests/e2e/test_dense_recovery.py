@@ -68,20 +68,26 @@ def _boxed() -> tuple[RunReport, dict[str, tuple[float, float]]]:
     return plan_scenario(loaded, PlanOptions()), {o.id: o.position for o in loaded.scenario.objects}
 
 
-def test_a_target_boxed_in_by_unpickable_boxes_is_freed_by_pushes() -> None:
+def test_a_target_boxed_in_by_boxes_no_centred_grasp_can_pick_is_freed_by_off_centre_picks() -> None:
+    # No centred grasp fits any of the four boxes.  Before off-centre grasps (off_centre.py) the
+    # planner pushed `front` and `back` aside (d = 3); now the side boxes are picked at their free
+    # outer ends and `front` at its end past the target, and nothing needs pushing.
     report, start = _boxed()
     r, scene = report.result, report.final_scene
     assert r.solved, r.message
-    assert r.pushed == ("front", "back") and r.depth == 3  # nothing could be picked, two pushes
-    assert [n for n, g in enumerate(r.network.graphs) if g.terminal == "object_pushed"] == [0, 1]
+    assert r.pushed == () and [m.object_id for m in r.rearranged] == ["left", "front", "right"] and r.depth == 4
+    picks = [e.ack.message for e in report.events if isinstance(e, ev.Acknowledged) and e.ack.task.skill == "pick"
+             and e.ack.ok and e.ack.task.object_id != "t"]
+    assert len(picks) == 3 and all("off its centre" in m for m in picks), picks
+    # read from the simulator: the target delivered, the three in storage, `back` where it stood
     assert scene is not None and scene.target_in_goal and scene.held == () and scene.fallen == ()
-    for oid in r.pushed:  # read from the simulator: moved a few centimetres, still standing on the table
-        x, y, _ = scene.positions[oid]
-        assert oid in scene.on_table and ((x - start[oid][0]) ** 2 + (y - start[oid][1]) ** 2) ** 0.5 >= 0.03
+    assert {"left", "front", "right"} <= set(scene.in_storage)
+    x, y, _ = scene.positions["back"]
+    assert ((x - start["back"][0]) ** 2 + (y - start["back"][1]) ** 2) ** 0.5 < 0.002
 
 
 def test_the_boxed_target_trace_matches_its_golden() -> None:
-    # The dense case's golden: two pushes, then the target (rewrite with TMP_IDAN_UPDATE_GOLDENS=1).
+    # The dense case's golden: three off-centre picks, then the target (rewrite with TMP_IDAN_UPDATE_GOLDENS=1).
     report, _ = _boxed()
     actual = normalised({k: v for k, v in report.to_json().items() if k != "scenario"})
     check_golden(GOLDENS / "boxed-target.json", json.dumps(actual, indent=1) + "\n", parse=json.loads)
