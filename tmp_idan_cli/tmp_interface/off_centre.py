@@ -39,7 +39,8 @@ def face_hold(face: float, pad_half_width: float, shift: float) -> float:
 
 
 def off_centre_top_grasps(spec: SceneObject, center: Vec3, yaw: float, arm: Arm) -> list[Grasp]:
-    """Every top grasp of a box slid along its faces both ways, nearest the centre first.
+    """Every top grasp of a box slid along its faces both ways, the least slid first (the pick then
+    orders its plans by how far the arm moves, as for centred grasps).
 
     Only shifts that keep ``MIN_FACE_HOLD`` of the face between the arm's pads; none for cylinders
     (their flat pads touch them along one line, through the centre).
