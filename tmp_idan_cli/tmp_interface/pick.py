@@ -19,6 +19,7 @@ from tmp_idan_cli.tmp_interface.grasps import (
 )
 from tmp_idan_cli.tmp_interface.motions import Config, Episode, MotionToolkit, acknowledge, joint_distance
 from tmp_idan_cli.tmp_interface.off_centre import off_centre_top_grasps
+from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
 
 # A descending hand passes just over the neighbours' tops, and in execution the arm sweeps a little
 # off its planned line: at 0.2 mm of planned clearance its fingertip knocked a neighbour over, which
@@ -161,16 +162,12 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
     if not tk.approach_and_close(ep, arm, path, approach, oid, gp.fingers(arm)):
         # Back out the way the hand came and go home: left among the objects, the arm made every
         # later query of both arms fail (a 20-object columns table: 4 idle graphs, then no_feasible_state).
-        from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
-
         tk.execute(ep, arm, approach[::-1], slow=True)
         tk.refresh()
         retreat_to_home(tk, ep, arm)
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"the fingers closed on nothing: {oid} moved")
     if tk.faults.strikes("grasp_miss"):
         # Injected: the fingers slid off; the hand opens and backs away, the object stays put.
-        from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
-
         tk.timed(ep, lambda: sim.open_gripper(arm))
         tk.refresh()
         retreat_to_home(tk, ep, arm)

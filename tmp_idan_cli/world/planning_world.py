@@ -54,7 +54,7 @@ class PlanningWorld(ClientQueries):
         # first changes it (joints, object poses).  A probe moves one arm and a few objects of 64,
         # and reading and restoring all of them on every probe cost 9 % of a dense run.
         self._saves: list[dict[object, object]] = []
-        self._moving_links: dict[Arm, tuple[int, ...]] = {}
+        self._shaped_links_of: dict[Arm, tuple[int, ...]] = {}
         for arm in Arm:
             self.set_arm(arm, bm.home(arm))
             self.open_fingers(arm)
@@ -269,15 +269,15 @@ class PlanningWorld(ClientQueries):
 
     def _shaped_links(self, arm: Arm) -> tuple[int, ...]:
         """The links the arm's joints move that have a collision shape (read once)."""
-        if arm not in self._moving_links:
+        if arm not in self._shaped_links_of:
             moved = {self.ix.arm_joints(arm)[0]}
             for link in sorted(self.ix.parent_link):  # a child's index is above its parent's
                 if self.ix.parent_link[link] in moved:
                     moved.add(link)
-            self._moving_links[arm] = tuple(
+            self._shaped_links_of[arm] = tuple(
                 link for link in sorted(moved)
                 if self.p.getCollisionShapeData(self.robot, link, physicsClientId=self.client))
-        return self._moving_links[arm]
+        return self._shaped_links_of[arm]
 
     def touched_by_hand(self, arm: Arm, q: Sequence[float]) -> set[str] | None:
         """The objects only the arm's hand (gripper and fingers) penetrates at ``q``; None if any
