@@ -28,7 +28,8 @@ class HandoverPlan:
     q_giver: Config
 
 
-def _taker_grasps(tk: MotionToolkit, taker: Arm, oid: str, object_pose: Pose, giver_pose: Pose) -> list[GraspPlan]:
+def _taker_grasps(tk: MotionToolkit, taker: Arm, giver: Arm, oid: str, object_pose: Pose,
+                  giver_pose: Pose) -> list[GraspPlan]:
     """Grasps on the part of the object the giver leaves free: below its top grasp, or the top."""
     spec = tk.kb.obj(oid).spec
     start = tk.kb.arm_joints(taker)
@@ -42,15 +43,22 @@ def _taker_grasps(tk: MotionToolkit, taker: Arm, oid: str, object_pose: Pose, gi
                              grasp_z=below_top_grasp_z(spec, object_pose[0]))
     else:  # held from the side (it came by a handover): its top is free
         grasps = top_grasps(spec, object_pose[0], yaw, taker)
-    for g in grasps:
-        with tk.world.touching_allowed(taker, oid):
-            q = tk.ik(taker, g.pose, start)
-            if q is None or not tk.valid(taker, q):
+    # Checked against the giver's hand as it will be once it lets go: opening, its fingers move
+    # out along the object.  Checked against the closed hand, a top grasp of a side-held box put
+    # the taker's fingers 2.5-3.2 mm into the giver's opened ones (side-only-64 on a deeper table,
+    # obj08): every query of both arms then failed on its first check, and the taker kept the
+    # object for the rest of the run.
+    with tk.world.saved():
+        tk.world.open_fingers(giver)
+        for g in grasps:
+            with tk.world.touching_allowed(taker, oid):
+                q = tk.ik(taker, g.pose, start)
+                if q is None or not tk.valid(taker, q):
+                    continue
+            q_pre = tk.ik(taker, g.pre_pose, q)
+            if q_pre is None or not tk.valid(taker, q_pre):
                 continue
-        q_pre = tk.ik(taker, g.pre_pose, q)
-        if q_pre is None or not tk.valid(taker, q_pre):
-            continue
-        out.append(GraspPlan(g, q, q_pre))
+            out.append(GraspPlan(g, q, q_pre))
     return out
 
 
@@ -68,7 +76,7 @@ def _giver_plans(tk: MotionToolkit, giver: Arm, taker: Arm, oid: str) -> list[Ha
                 continue
             with tk.world.saved():
                 tk.world.set_arm(giver, q)
-                if _taker_grasps(tk, taker, oid, compose(pose, g2o), pose):
+                if _taker_grasps(tk, taker, giver, oid, compose(pose, g2o), pose):
                     out.append(HandoverPlan(pose, q))
         if out:
             break
@@ -106,7 +114,7 @@ def handover(tk: MotionToolkit, task: Task) -> Acknowledgement:
 def _take(tk: MotionToolkit, ep: Episode, task: Task, giver: Arm, taker: Arm, oid: str) -> Acknowledgement:
     sim = tk.sim
     o = tk.kb.obj(oid)
-    for gp in _taker_grasps(tk, taker, oid, (o.position, o.orientation), tk.world.gripper_pose(giver))[:3]:
+    for gp in _taker_grasps(tk, taker, giver, oid, (o.position, o.orientation), tk.world.gripper_pose(giver))[:3]:
         with tk.world.touching_allowed(taker, oid):
             approach = tk.line(taker, gp.q_pre, gp.grasp.pre_pose, gp.grasp.pose)
         if approach is None:
