@@ -114,3 +114,32 @@ def test_seeded_depth_noise_is_reproducible_and_moves_the_estimates(sim: Simulat
     assert noisy != clean
     for oid, values in noisy.items():  # 2 mm of depth noise still gives estimates within a centimetre
         assert math.dist(values[:3], clean[oid][:3]) < 0.01
+
+
+def test_an_object_knocked_out_of_view_is_gone_once_its_place_is_seen_empty(sim: Simulation) -> None:
+    camera = perceive(sim)
+    try:
+        camera.observe()
+        move(sim, "wall", (0.52, 0.30))
+        assert "short" in camera.observe().objects
+        # the wall back in front: the short cylinder is hidden again, not gone
+        move(sim, "wall", (0.60, 0.0))
+        hidden_again = camera.observe()
+        assert "short" in hidden_again.objects and hidden_again.gone == frozenset()
+        # knocked off the table while hidden: its place cannot be seen, so it is still remembered there
+        sim.p.resetBasePositionAndOrientation(sim.bodies.objects["short"], (0.66, 0.62, -0.90), (0, 0, 0, 1),
+                                              physicsClientId=sim.client)
+        sim.step(30)
+        assert "short" in camera.observe().objects
+        # the wall moved away again: the camera sees through where it stood
+        move(sim, "wall", (0.52, 0.30))
+        after = camera.observe()
+        assert "short" not in after.objects and after.gone == frozenset({"short"})
+        assert {"red", "box", "wall"} <= set(after.objects)
+        # seen again on the table, it is known again, at its new place
+        move(sim, "short", (0.56, 0.10))
+        back = camera.observe()
+        assert "short" in back.objects and back.gone == frozenset()
+        assert math.dist(back.objects["short"].position[:2], (0.56, 0.10)) < 0.003
+    finally:
+        camera.close()

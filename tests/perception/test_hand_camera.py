@@ -109,3 +109,20 @@ def test_a_shelf_out_of_the_wrist_cameras_reach_says_so_in_the_run_status(tmp_pa
     assert "the hand cameras never saw the target 'a'" in report["message"]
     for arm in ("left", "right"):
         assert f"the {arm} hand camera's look pose in front of the shelf is out of reach" in report["message"]
+
+
+def test_an_object_knocked_off_the_shelf_leaves_the_knowledge_base_once_its_place_is_seen_empty() -> None:
+    with TmpInterface(SHELF, perception=CAMERA) as tmpi:
+        kb, sim = tmpi.knowledge, tmpi.sim
+        assert kb.knows("aside")
+        # knocked off the shelf's edge onto the floor, as a neighbour's release once threw a box
+        sim.p.resetBasePositionAndOrientation(sim.bodies.objects["aside"], (0.80, 0.50, -0.90), (0.7071, 0, 0, 0.7071),
+                                              physicsClientId=sim.client)
+        sim.step(60)
+        kb.refresh()
+        # the wrist cameras see the shelf through where it stood: it is nowhere the planner could pick it
+        assert not kb.knows("aside") and kb.lost("aside")
+        assert "aside" not in kb.movable_objects()
+        assert {"front", "turned"} <= set(kb.observation.objects)
+        kb.sync(tmpi.world)  # the planning copy has no body left where it stood
+        assert math.dist(tmpi.world.object_pose("aside")[0], (0.80, 0.13, -0.04)) > 1.0

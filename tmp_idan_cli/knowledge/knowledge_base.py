@@ -101,7 +101,10 @@ class KnowledgeBase:
         return self.obj(object_id).location
 
     def lost(self, object_id: str) -> bool:
-        """The task planner's ``LossReport``: the object fell (off the table, or onto its side)."""
+        """The task planner's ``LossReport``: the object fell (off the table, or onto its side), or
+        the camera saw its place empty and it is nowhere in view."""
+        if object_id in self.observation.gone:
+            return True
         return self.knows(object_id) and self.location(object_id) is Location.FALLEN
 
     def held_by(self, arm: Arm) -> str | None:

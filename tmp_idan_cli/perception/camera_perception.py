@@ -11,7 +11,10 @@ mask's instances) and so stay stable across frames.  After that:
 - an object in a gripper is where the arm's kinematics put it (read from the simulator), as is an
   object released out of the camera's view (storage and goal lie beside the table): the robot
   knows where it put it down;
-- an object seen before and hidden now keeps its last measurement.
+- an object seen before and hidden now keeps its last measurement;
+- an object seen before whose place a picture now sees through is gone (``vacated.py``): knocked
+  off the table, out of every view.  It leaves the knowledge base (the planning copy no longer has
+  a body there, no skill is sent for it) until a picture shows it again.
 
 Under a shelf board the head camera sees none of the table: the wrist cameras look instead.  Each
 arm in turn holds its hand camera at its look pose in front of the shelf's opening (the TMP
@@ -32,6 +35,7 @@ from tmp_idan_cli.perception.head_camera import HeadCamera
 from tmp_idan_cli.perception.measure import Measurement, measure_frame
 from tmp_idan_cli.perception.quality import QualityLog
 from tmp_idan_cli.perception.scene_perception import Location, ObjectObservation, Observation, ScenePerception
+from tmp_idan_cli.perception.vacated import gone_from_view
 from tmp_idan_cli.robot import baxter
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.schema.scenario import Box, Cylinder, Scene, SceneObject
@@ -74,6 +78,7 @@ class CameraPerception:
         self.known: dict[str, ObjectObservation] = {}
         self.best: dict[str, Measurement] = {}  # the view with the most top-face pixels, per object
         self.moved_unseen: set[str] = set()  # handled by the robot since the camera last saw them
+        self.gone: set[str] = set()  # seen before, and their places seen empty since
         self.first_seen: dict[str, int] = {}  # object → index of the observation that first showed it
         self.log = QualityLog(total=len(scene.objects))
         self.observations = 0
@@ -132,20 +137,23 @@ class CameraPerception:
         key = (sim.sim_time, tuple(sorted(held)))
         arms = {arm: self.truth.observe_arm(arm) for arm in Arm}  # proprioception, not the camera
         if self._last is not None and key == self._frame_key:
-            return Observation(self._last.objects, arms, self._last.hidden)  # nothing moved: same picture
+            return Observation(self._last.objects, arms, self._last.hidden, self._last.gone)  # nothing moved: same picture
         if self.under_board and self.hand_look is None:
             return Observation({}, arms, ())  # before the arms can move: nothing seen yet
         if self.under_board and not self.looks_allowed:
             return self._without_looking(held, arms)
         started = time.perf_counter()
         self.camera.mirror(sim, set(held))
+        # where the objects the robot has not handled since should be seen again
+        remembered = [o for oid, o in self.known.items() if oid not in held and oid not in self.moved_unseen]
         if self.under_board:
-            measured, hidden_grid = self._hand_views()
+            measured, hidden_grid, vacated = self._hand_views(remembered)
             arms = {arm: self.truth.observe_arm(arm) for arm in Arm}  # back from their looks
         else:
             frame = self.frame = self.camera.capture()
             measured = measure_frame(self.camera, frame, self.shapes, self.depth_noise, self.scene.table.height)
             hidden_grid = self._hidden_from_camera(frame, measured.table_z) if self.scene.target not in self.known else None
+            vacated = gone_from_view(self.camera, frame, remembered)
         self.log.observation_s.append(time.perf_counter() - started)
         objects: dict[str, ObjectObservation] = {}
         newly_seen: list[str] = []
@@ -156,12 +164,15 @@ class CameraPerception:
                 objects[oid] = self._proprioceptive(oid)
             elif oid in measured.objects and self._on_watched_table(measured.objects[oid]):
                 self.moved_unseen.discard(oid)
+                self.gone.discard(oid)
                 objects[oid] = self._from_measurement(measured.objects[oid], measured.table_z)
                 if oid not in self.first_seen:
                     self.first_seen[oid] = self.observations
                     newly_seen.append(oid)
             elif oid in self.moved_unseen and oid in self.known:
                 objects[oid] = self._proprioceptive(oid)
+            elif oid in self.known and oid in vacated:
+                self.gone.add(oid)  # its place is seen empty: no longer known to be anywhere
             elif oid in self.known:
                 objects[oid] = self.known[oid]
         if self.observations == 0:
@@ -173,7 +184,7 @@ class CameraPerception:
         self._frame_key = (sim.sim_time, tuple(sorted(held))) if self.under_board else key
         hidden = (self._hidden_table(hidden_grid, objects, measured.table_z)
                   if self.scene.target not in objects and hidden_grid is not None else ())
-        self._last = Observation(objects, arms, hidden)
+        self._last = Observation(objects, arms, hidden, frozenset(self.gone))
         for oid in newly_seen:
             if self.on_first_seen is not None:
                 self.on_first_seen(oid, objects[oid])
@@ -189,17 +200,19 @@ class CameraPerception:
             if oid in self.moved_unseen:
                 objects[oid] = self._proprioceptive(oid)
         hidden = self._last.hidden if self._last is not None else ()
-        return Observation(objects, arms, hidden)
+        return Observation(objects, arms, hidden, frozenset(self.gone))
 
-    def _hand_views(self) -> tuple[FrameMeasurement, np.ndarray | None]:
+    def _hand_views(self, remembered: list[ObjectObservation]) -> tuple[FrameMeasurement, np.ndarray | None, set[str]]:
         """Both wrist cameras' pictures, measured and merged: per object the view that showed most
-        of it, uncut by the image's edge; the table hidden from every view taken."""
+        of it, uncut by the image's edge; the table hidden from every view taken; the ``remembered``
+        objects some view sees through."""
         from tmp_idan_cli.perception.measure import FrameMeasurement
 
         assert self.hand_look is not None
         found: dict[str, Measurement] = {}
         table_z: list[float] = []
         hidden = None
+        vacated: set[str] = set()
         for arm in Arm:
             with self.hand_look(arm) as at_pose:
                 if not at_pose:
@@ -219,10 +232,11 @@ class CameraPerception:
                         found[oid] = one
                 here = self._hidden_from_camera(frame, m.table_z)
                 hidden = here if hidden is None else hidden & here
+                vacated |= gone_from_view(self.camera, frame, remembered)
                 self.log.picture_s.append(time.perf_counter() - wall)  # the arm's motions left out
                 self.picture_cpu_s.append(time.process_time() - cpu)
         z = sum(table_z) / len(table_z) if table_z else self.scene.table.height
-        return FrameMeasurement(z, found), hidden
+        return FrameMeasurement(z, found), hidden, vacated
 
     def _on_watched_table(self, m: Measurement) -> bool:
         """The camera watches the table: an object cut by the image's edge (say, on the storage pad

@@ -60,6 +60,9 @@ class Observation:
     arms: dict[Arm, ArmObservation]
     # Table points (x, y) hidden from the camera where an unseen object could stand (camera only).
     hidden: tuple[tuple[float, float], ...] = ()
+    # Objects seen before whose places the camera has since seen empty: where they are is unknown
+    # (camera only; the truth knows where every object is).
+    gone: frozenset[str] = frozenset()
 
 
 def _tilt(q: Quat) -> float:

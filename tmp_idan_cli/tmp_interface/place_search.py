@@ -50,9 +50,10 @@ def spots_in(tk: MotionToolkit, oid: str, where: Place, arm: Arm = Arm.RIGHT) ->
     if where is Place.TABLE:
         occupied = [(s.position[0], s.position[1], s.spec.footprint_radius)
                     for s in tk.kb.observation.objects.values() if s.id != oid]
-        target = tk.kb.obj(scene.target).position
+        # a target not seen yet, or gone from view, has no place to keep the buffers away from
+        target = tk.kb.obj(scene.target).position[:2] if tk.kb.knows(scene.target) else None
         side = 1.0 if arm is Arm.LEFT else -1.0
-        return (buffer_spots(scene.table, occupied, radius, (target[0], target[1]), side,
+        return (buffer_spots(scene.table, occupied, radius, target, side,
                              back_first=scene.shelf_board is not None), scene.table.height)
     return goal_positions(scene.goal), scene.goal.height
 

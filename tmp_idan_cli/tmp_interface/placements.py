@@ -115,9 +115,11 @@ BUFFER_FRONT_MARGIN = 0.05  # as the clutter: no object within 5 cm of the table
 
 
 def buffer_spots(table: Region, occupied: Iterable[tuple[float, float, float]], radius: float,
-                 target_xy: tuple[float, float], side: float, *, back_first: bool = False) -> list[tuple[float, float]]:
+                 target_xy: tuple[float, float] | None, side: float, *,
+                 back_first: bool = False) -> list[tuple[float, float]]:
     """Free table spots out of the target's way: far from it, out of the strip between it and the
     robot, the ``side``'s edge (+1 left, -1 right) first, then nearest the robot (easy to reach).
+    With no ``target_xy`` (the target unseen, or gone from view) only the other objects count.
 
     ``back_first`` (beneath a shelf board, where every hand comes in horizontally from the front):
     farthest from the robot first instead, so that a buffered object stands in no hand's way to
@@ -129,16 +131,20 @@ def buffer_spots(table: Region, occupied: Iterable[tuple[float, float, float]], 
                           (table.center[1] - table.size[1] / 2, table.center[1] + table.size[1] / 2))
     m = radius + 0.01
     nx, ny = int((x1 - x0 - 2 * m) / BUFFER_PITCH + 1e-6) + 1, int((y1 - y0 - 2 * m) / BUFFER_PITCH + 1e-6) + 1
-    tx, ty = target_xy
     spots = []
     for i in range(max(nx, 0)):
         for j in range(max(ny, 0)):
             s = (x0 + m + i * BUFFER_PITCH, y0 + m + j * BUFFER_PITCH)
-            if math.dist(s, target_xy) < BUFFER_TARGET_DISTANCE:
-                continue
-            if s[0] < tx + 0.02 and abs(s[1] - ty) < CORRIDOR_HALF_WIDTH:
+            if target_xy is not None and _in_targets_way(s, target_xy):
                 continue
             if all(math.dist(s, (x, y)) > r + radius + 0.012 for x, y, r in occ):
                 spots.append(s)
     depth = -1.0 if back_first else 1.0
     return sorted(spots, key=lambda s: (-side * round(s[1], 4), depth * round(s[0], 4)))
+
+
+def _in_targets_way(spot: tuple[float, float], target_xy: tuple[float, float]) -> bool:
+    """Too near the target, or in the strip between it and the robot."""
+    tx, ty = target_xy
+    return (math.dist(spot, target_xy) < BUFFER_TARGET_DISTANCE
+            or (spot[0] < tx + 0.02 and abs(spot[1] - ty) < CORRIDOR_HALF_WIDTH))
