@@ -9,14 +9,15 @@ from __future__ import annotations
 
 import math
 
-from scene_objects import cylinder
+from scene_objects import box, cylinder
 
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm, Place
 from tmp_idan_cli.schema.scenario import Limits, Scene, Table
 from tmp_idan_cli.task_planner.protocol import AckStatus, Task
 from tmp_idan_cli.tmp_interface.interface import TmpInterface
-from tmp_idan_cli.tmp_interface.motions import clamp_near_limits
+from tmp_idan_cli.tmp_interface.motions import Episode, clamp_near_limits
+from tmp_idan_cli.tmp_interface.recovery import put_back
 
 LIMITS = Limits(depth=10, motion_time_s=1.0, motion_checks=8000)  # as the other TMP-interface scenes
 SHELF = Scene(
@@ -72,8 +73,42 @@ def test_a_failed_place_puts_the_object_back_beneath_the_board(monkeypatch) -> N
         assert tmpi.sim.holding(Arm.RIGHT) is None
 
 
+# shelf-30 (seed 330) in its G7: the left hand carries a cylinder from the back row to a buffer
+# spot whose neighbour, a box, stands 55 mm away (centres) across the hand's approach.  Fully
+# opened there, a finger struck the box and threw it off the shelf (and onto the floor here).
+NEIGHBOURS = Scene(
+    objects=(
+        cylinder("red", (0.85, -0.10), radius=0.018, height=0.13, color="red"),
+        cylinder("held", (0.8933, 0.0327), radius=0.0162, height=0.1354),
+        box("beside", (0.741, 0.381), size=(0.0297, 0.0299, 0.1446)),
+    ),
+    target="red",
+    table=Table(center=(0.785, 0.0), size=(0.25, 0.90), height=-0.10, ceiling=0.18),
+    grasps=("side",),
+    limits=LIMITS,
+    seed=3,
+)
+SPOT = (0.736, 0.326)  # the buffer spot of that run
+
+
+def test_a_hand_letting_go_beneath_the_board_leaves_the_neighbour_across_its_fingers_standing() -> None:
+    with TmpInterface(NEIGHBOURS) as tmpi:
+        sim, tk = tmpi.sim, tmpi.toolkit
+        beside_before, _ = sim.object_pose("beside")
+        assert tmpi.execute(Task("pick", "held", Arm.LEFT)).ok
+        tk.picked_from["held"] = (*SPOT, NEIGHBOURS.table.height)  # so that putting it back sets it down there
+        assert put_back(tk, Episode(), Arm.LEFT, "held")
+        assert math.dist(sim.object_pose("held")[0][:2], SPOT) < 0.005
+        beside_after, _ = sim.object_pose("beside")
+        assert math.dist(beside_after, beside_before) < 0.002  # not pushed, let alone thrown off
+        tmpi.knowledge.refresh()
+        assert tmpi.knowledge.location("beside") is Location.TABLE
+        assert sim.fingers_open(Arm.LEFT)  # opened fully once home
+
+
 def test_a_joint_a_hair_beyond_its_limit_is_clamped_onto_it_for_the_planner() -> None:
     lower, upper = (-1.5707963, -1.0), (2.0, 1.0)
     assert clamp_near_limits((-1.5708, 0.5), lower, upper) == (-1.5707963, 0.5)
     assert clamp_near_limits((0.0, 1.0004), lower, upper) == (0.0, 1.0)
     assert clamp_near_limits((-1.7, 1.2), lower, upper) == (-1.7, 1.2)  # farther out: left for the planner to refuse
+

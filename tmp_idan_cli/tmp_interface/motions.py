@@ -16,6 +16,7 @@ from tmp_idan_cli.schema.scenario import Limits
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, MotionAttempt, Task
 from tmp_idan_cli.tmp_interface.faults import FaultInjector
 from tmp_idan_cli.tmp_interface.grasp_memory import GraspFailureMemory
+from tmp_idan_cli.tmp_interface.grasps import PRESHAPE_SLACK
 from tmp_idan_cli.world.ik import solve_ik
 from tmp_idan_cli.world.planning_world import PlanningWorld
 from tmp_idan_cli.world.simulation import Simulation
@@ -26,6 +27,9 @@ Config = tuple[float, ...]
 LINE_STEP = 0.01  # metres between IK waypoints along a straight Cartesian move
 LINE_MAX_JOINT_JUMP = 0.25  # rad between consecutive line waypoints: more means IK flipped branch
 LINE_SPEED = 0.5  # rad/s: Cartesian moves near objects go slower than free motions
+# A hand letting go opens each finger this far off the object's face: the slack a pre-shaped pick
+# approaches with, so the way out is as clear as the way in was.
+RELEASE_SLACK = PRESHAPE_SLACK
 SEED_MODULUS = 2**32 - 2
 # limits.idle_retries' other half: a query that failed before (same arm, same purpose) gets twice
 # the budget of its last try, up to this many doublings, so a retried graph is not a mere repeat.
@@ -209,9 +213,19 @@ class MotionToolkit:
         self.timed(episode, lambda: sim.close_gripper(arm))
         if sim.fingers_touch(arm, object_id):
             return True
-        self.timed(episode, lambda: sim.open_gripper(arm))
+        # open only to the pre-shape the hand came in with: fully open, among neighbours, it knocks them
+        self.timed(episode, lambda: sim.open_gripper(arm) if fingers is None else sim.shape_gripper(arm, fingers))
         self.refresh()
         return False
+
+    def let_go(self, episode: Episode, arm: Arm) -> None:
+        """Release the held object, each finger opening only ``RELEASE_SLACK`` off its face.
+
+        Fully open from a side hold, a finger swings 10-16 mm beyond the object's face: on shelf-30
+        it struck the box set down 55 mm away (centres) and threw it off the shelf.  The hand opens
+        fully once it is home again (``recovery.retreat_to_home``).
+        """
+        self.timed(episode, lambda: self.sim.release(arm, RELEASE_SLACK))
 
 
 def acknowledge(status: AckStatus, task: Task, episode: Episode, message: str = "",

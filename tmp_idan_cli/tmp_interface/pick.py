@@ -179,7 +179,7 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
     o = tk.kb.obj(oid)
     base = o.position[2] - o.spec.full_height / 2
     if o.location is not Location.HELD or base < tk.sim.scene.table.height + LIFTED_MARGIN:
-        tk.timed(ep, lambda: sim.release(arm))
+        tk.let_go(ep, arm)
         tk.refresh()
         return acknowledge(AckStatus.EXECUTION_FAILED, task, ep, f"{oid} was not lifted (base at z={base:.3f})")
     off = f", the pads {abs(gp.grasp.offset) * 1000:.0f} mm off its centre" if gp.grasp.offset else ""

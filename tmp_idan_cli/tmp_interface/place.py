@@ -63,7 +63,7 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, where: Place, pp: Place
         retreat_to_home(tk, ep, arm)
         return slipped(tk, ep, task)
     tk.execute(ep, arm, pp.lower, slow=True)
-    tk.timed(ep, lambda: sim.release(arm))
+    tk.let_go(ep, arm)
     tk.refresh()
     retreat_to_home(tk, ep, arm)
     o = tk.kb.obj(oid)

@@ -68,7 +68,7 @@ def _set_down(tk: MotionToolkit, ep: Episode, arm: Arm, oid: str, plans: list[Pl
             continue
         tk.execute(ep, arm, path)
         tk.execute(ep, arm, pp.lower, slow=True)
-        tk.timed(ep, lambda: tk.sim.release(arm))
+        tk.let_go(ep, arm)
         tk.refresh()
         retreat_to_home(tk, ep, arm)
         return tk.kb.held_by(arm) is None
@@ -91,6 +91,10 @@ def retreat_to_home(tk: MotionToolkit, ep: Episode, arm: Arm) -> None:
     path = tk.plan(ep, arm, tk.kb.arm_joints(arm), bm.home(arm), "return home")
     if path is not None:
         tk.execute(ep, arm, path)
+        if not tk.sim.fingers_open(arm):
+            # out of the clutter the hand opens fully again: it let go opened only a little
+            # (``MotionToolkit.let_go``), and a handover's taker comes with the hand as it is
+            tk.timed(ep, lambda: tk.sim.open_gripper(arm))
     tk.refresh()
 
 

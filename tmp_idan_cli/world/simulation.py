@@ -24,6 +24,7 @@ FINGER_FORCE = 40.0
 # the gripper, enough to knock over neighbours the planner cleared; 0.3 measured best (0.01 rad).
 POSITION_GAIN = 0.3
 SETTLE_TOLERANCE = 2e-3  # rad
+FINGER_OPEN_TOLERANCE = 1e-3  # m: a finger this close to its open limit is open
 
 
 class NoDisplayError(TmpIdanError):
@@ -198,10 +199,22 @@ class Simulation(ClientQueries):
                              activationState=p.ACTIVATION_STATE_WAKE_UP | p.ACTIVATION_STATE_ENABLE_SLEEPING,
                              physicsClientId=c)
 
-    def release(self, arm: Arm) -> None:
-        """Drop the attachment and open the fingers, letting the object settle where it is."""
+    def release(self, arm: Arm, slack: float | None = None) -> None:
+        """Drop the attachment and open the fingers, letting the object settle where it is.
+
+        With ``slack`` each finger opens only that far from the face it holds (None: fully open).
+        """
         self.release_constraint(arm)
-        self.open_gripper(arm, steps=90)
+        self.shape_gripper(arm, self._finger_open(arm) if slack is None else self.fingers_opened_by(arm, slack),
+                           steps=90)
+
+    def fingers_opened_by(self, arm: Arm, slack: float) -> tuple[float, float]:
+        """The finger joint values ``slack`` farther open than the fingers stand now, within their travel."""
+        (a, b), (open_a, open_b) = self.finger_positions(arm), self._finger_open(arm)
+        return min(a + slack, open_a), max(b - slack, open_b)  # the left finger opens toward +, the right toward -
+
+    def fingers_open(self, arm: Arm) -> bool:
+        return all(abs(v - o) < FINGER_OPEN_TOLERANCE for v, o in zip(self.finger_positions(arm), self._finger_open(arm)))
 
     def drop(self, arm: Arm) -> None:
         """Let go of the held object wherever the hand is (an injected slip) and let it fall and settle."""
