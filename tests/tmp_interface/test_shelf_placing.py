@@ -112,3 +112,21 @@ def test_a_joint_a_hair_beyond_its_limit_is_clamped_onto_it_for_the_planner() ->
     assert clamp_near_limits((0.0, 1.0004), lower, upper) == (0.0, 1.0)
     assert clamp_near_limits((-1.7, 1.2), lower, upper) == (-1.7, 1.2)  # farther out: left for the planner to refuse
 
+
+def test_a_carry_is_planned_keeping_its_load_clear_of_the_objects_it_passes(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    import tmp_idan_cli.tmp_interface.motions as motions
+
+    spaces = []
+    real_plan_motion = motions.plan_motion
+
+    def recorded(space, *args, **kwargs):  # type: ignore[no-untyped-def]
+        spaces.append(space.load_clearance)
+        return real_plan_motion(space, *args, **kwargs)
+
+    monkeypatch.setattr(motions, "plan_motion", recorded)
+    with TmpInterface(NEIGHBOURS) as tmpi:
+        assert tmpi.execute(Task("pick", "held", Arm.LEFT)).ok
+        assert spaces and all(clearance == 0.0 for clearance in spaces)  # an empty hand may pass close
+        spaces.clear()
+        tmpi.execute(Task("place", "held", Arm.LEFT, Place.TABLE))
+        assert spaces and spaces[0] == motions.CARRY_CLEARANCE  # the carry to the buffer spot

@@ -139,3 +139,27 @@ def test_objects_within_a_clearance_of_the_arm_are_found(world) -> None:  # type
             assert world.is_valid(Arm.LEFT, q)
             assert world.objects_within(Arm.LEFT, q, 0.01) == near
             assert world.objects_within(Arm.LEFT, q, 0.01, exclude=("red",)) == set()
+
+
+def test_a_carried_object_can_be_kept_clear_of_the_others_by_a_distance(world) -> None:  # type: ignore[no-untyped-def]
+    with world.saved():
+        x, y, z = world.object_pose("red")[0]
+        q = solve_ik(world, Arm.LEFT, ((x, y, z + 0.035), DOWN), bm.home(Arm.LEFT))
+        assert q is not None
+        world.set_arm(Arm.LEFT, q)
+        world.attach(Arm.LEFT, "red")
+        bx, by, bz = world.object_pose("b1")[0]
+        top = bz + 0.06  # b1 is 12 cm tall; the carried cylinder's base is 9.5 cm below the gripper
+
+        def over_b1(gap: float):  # type: ignore[no-untyped-def]
+            return solve_ik(world, Arm.LEFT, ((bx, by, top + gap + 0.095), DOWN), q)
+
+        skimming, clear = over_b1(0.004), over_b1(0.03)
+        assert skimming is not None and clear is not None
+        space = world.space(Arm.LEFT)
+        assert space.is_valid(skimming) and space.is_valid(clear)  # 4 mm above b1 is no collision
+        space.keep_load_clear(0.01)
+        assert not space.is_valid(skimming) and space.is_valid(clear)
+        assert world.near_the_load(Arm.LEFT, skimming, 0.01) == world.object_bodies(["b1"])
+        space.keep_load_clear(0.01, world.object_bodies(["b1"]))  # b1 exempted: it may be passed closely
+        assert space.is_valid(skimming)

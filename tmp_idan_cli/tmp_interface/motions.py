@@ -27,6 +27,11 @@ Config = tuple[float, ...]
 LINE_STEP = 0.01  # metres between IK waypoints along a straight Cartesian move
 LINE_MAX_JOINT_JUMP = 0.25  # rad between consecutive line waypoints: more means IK flipped branch
 LINE_SPEED = 0.5  # rad/s: Cartesian moves near objects go slower than free motions
+# A carried object's way keeps this far from every other object.  The arm tracks its path up to
+# 0.01 rad behind (world/simulation.py), about a centimetre at the load, and a planned path may
+# touch (resting contacts up to 1 mm are no collision): on shelf-30 the right hand's carries to
+# storage grazed the stored objects' tops and threw them off the storage (three at once).
+CARRY_CLEARANCE = 0.01
 # A hand letting go opens each finger this far off the object's face: the slack a pre-shaped pick
 # approaches with, so the way out is as clear as the way in was.
 RELEASE_SLACK = PRESHAPE_SLACK
@@ -151,6 +156,13 @@ class MotionToolkit:
              ignored_objects: Iterable[str] = ()) -> tuple[Config, ...] | None:
         space = self.world.space(arm, ignored_objects)
         start, goal = clamp_near_limits(start, space.lower, space.upper), clamp_near_limits(goal, space.lower, space.upper)
+        if arm in self.world.held:
+            # A carried object keeps its distance from the others on the way, except from those it
+            # starts or ends beside (just lifted from between them, or set down among them).
+            with self.world.saved():
+                beside = self.world.near_the_load(arm, start, CARRY_CLEARANCE) | self.world.near_the_load(
+                    arm, goal, CARRY_CLEARANCE)
+            space.keep_load_clear(CARRY_CLEARANCE, beside)
         time_s, checks = self.budget(arm, purpose)
         with self.world.saved():
             result = plan_motion(space, start, goal, planner=self.planner, time_limit_s=time_s,

@@ -311,6 +311,22 @@ class PlanningWorld(ClientQueries):
         return {self._object_of_body[b] for b in candidates
                 if p.getClosestPoints(self.robot, b, distance, physicsClientId=c)}
 
+    def near_the_load(self, arm: Arm, q: Sequence[float], distance: float) -> frozenset[int]:
+        """Bodies of the objects closer than ``distance`` to what the arm carries at ``q`` (none if
+        it carries nothing); as ``objects_within``, only those whose bounding boxes come that near are asked."""
+        held = self._held.get(arm)
+        if held is None:
+            return frozenset()
+        p, c = self.p, self.client
+        self.set_arm(arm, q)
+        self._carry()
+        lo, hi = p.getAABB(held.body, physicsClientId=c)
+        grown = ([v - distance for v in lo], [v + distance for v in hi])
+        loads = {h.body for h in self._held.values()}
+        candidates = {body for body, _ in p.getOverlappingObjects(*grown, physicsClientId=c) or ()
+                      if body in self._object_of_body and body not in loads}
+        return frozenset(b for b in candidates if p.getClosestPoints(held.body, b, distance, physicsClientId=c))
+
     def object_bodies(self, object_ids: Iterable[str]) -> frozenset[int]:
         return frozenset(self.bodies.objects[o] for o in object_ids if o in self.bodies.objects)
 
@@ -325,6 +341,12 @@ class ArmSpace:
         self.world, self.arm, self.ignored = world, arm, ignored
         self.lower, self.upper = world.arm_limits(arm)
         self.checks = 0
+        self.load_clearance = 0.0  # what the arm carries keeps this far from other objects (0: touching is enough)
+        self._load_may_near: frozenset[int] = frozenset()
+
+    def keep_load_clear(self, distance: float, except_bodies: frozenset[int] = frozenset()) -> None:
+        """Valid states keep the carried object ``distance`` from every object but ``except_bodies``."""
+        self.load_clearance, self._load_may_near = distance, except_bodies | self.ignored
 
     @property
     def dimension(self) -> int:
@@ -332,4 +354,6 @@ class ArmSpace:
 
     def is_valid(self, q: Sequence[float]) -> bool:
         self.checks += 1
-        return self.world.is_valid(self.arm, q, self.ignored)
+        if not self.world.is_valid(self.arm, q, self.ignored):
+            return False
+        return not self.load_clearance or self.world.near_the_load(self.arm, q, self.load_clearance) <= self._load_may_near
