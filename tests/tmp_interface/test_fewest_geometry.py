@@ -63,3 +63,42 @@ def test_fewest_moves_the_minimum_and_no_more_than_paper() -> None:
         moved[strategy] = [m.object_id for m in result.rearranged]
     assert sorted(moved["fewest"]) == ["back", "front"]
     assert len(moved["fewest"]) <= len(moved["paper"])
+
+
+@pytest.fixture(scope="module")
+def columns_20():  # type: ignore[no-untyped-def]
+    """The paper-like bench's first 20-object table (columns, side grasps only)."""
+    from tmp_idan_cli.bench.profiles import PROFILES
+    from tmp_idan_cli.bench.runs import RunSpec, load_run_scenario, run_seed
+
+    spec = RunSpec(20, 0, run_seed(0, 20, 0), "fewest", axes=PROFILES["paper-like"])
+    with TmpInterface(load_run_scenario(spec).scenario) as tmpi:
+        yield tmpi
+
+
+def _pick_accepts_a_straight_approach(tmpi: TmpInterface, object_id: str) -> bool:
+    """What the pick skill checks before it plans to the pre-grasp: a collision-free grasp and
+    pre-grasp, a straight approach (clear of the neighbours when descending) and lift."""
+    from tmp_idan_cli.schema.domain import Arm
+    from tmp_idan_cli.tmp_interface.pick import approach_and_lift, grasp_plans, preshaped
+
+    tk = tmpi.toolkit
+    tk.refresh()
+    for arm in Arm:
+        for gp in grasp_plans(tk, object_id, arm):
+            with preshaped(tk, arm, gp.grasp):
+                if approach_and_lift(tk, gp, object_id, arm) is not None:
+                    return True
+    return False
+
+
+def test_what_the_relation_calls_free_the_pick_can_approach_and_lift(columns_20) -> None:  # type: ignore[no-untyped-def]
+    # Before the relation swept the hand pre-shaped, kept a descending hand the pick's clearance
+    # from the neighbours and dropped lifts through the robot itself, 4 of the 8 objects free by
+    # the relation here were refused by the pick (obj10's left lifts ran into the right arm).
+    target = columns_20.scene.target
+    relation = columns_20.blocking_relation(target)
+    free = [o for o in relation.grasps if o != target and relation.free_given(o, frozenset())]
+    assert free, "the sequence must start somewhere"
+    refused = [o for o in free if not _pick_accepts_a_straight_approach(columns_20, o)]
+    assert refused == []

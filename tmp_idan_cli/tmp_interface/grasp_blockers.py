@@ -2,8 +2,9 @@
 
 For an object, every arm's grasps with IK (the other objects ignored, the table and the robot not)
 give a densified approach (pre-grasp → grasp, hand allowed to touch the object) and lift (object
-carried).  The table objects those configurations penetrate are the grasp's blocker set, the input
-of ``knowledge/blocking.py``.  IK is the expensive part and depends only on the object's pose, so
+carried).  The table objects those configurations penetrate, and along a descending approach those
+closer than the pick's ``DESCENT_CLEARANCE``, are the grasp's blocker set, the input of
+``knowledge/blocking.py``.  IK is the expensive part and depends only on the object's pose, so
 the motions are cached per object pose; the sets also depend on where the others stand, so they
 are cached per configuration of the table, and each motion's sweep is carried over to a new
 configuration where no moved object can be in its way (``sweep_reuse.py``).  Collision queries
@@ -12,8 +13,9 @@ only: nothing is planned or executed.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, Iterator, Sequence
 
 import numpy as np
 
@@ -21,8 +23,8 @@ from tmp_idan_cli.motion.path_check import densify
 from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
-from tmp_idan_cli.tmp_interface.grasps import GraspAccess, grasp_candidates
-from tmp_idan_cli.tmp_interface.pick import grasp_plans
+from tmp_idan_cli.tmp_interface.grasps import PRESHAPE_CHECK_MARGIN, GraspAccess, finger_preshape, grasp_candidates
+from tmp_idan_cli.tmp_interface.pick import DESCENT_CLEARANCE, grasp_plans
 from tmp_idan_cli.tmp_interface.motions import Config, MotionToolkit, joint_distance
 from tmp_idan_cli.tmp_interface.sweep_reuse import HandState, Placement, Sweep, stacked
 
@@ -45,6 +47,15 @@ class GraspMotion:
     kind: str
     approach: tuple[Config, ...]
     lift: tuple[Config, ...]
+    # How far the approach keeps from every other object (the pick's test for a descending hand;
+    # 0: penetration only).  Without it the relation called a grasp clear that the pick refused
+    # ("every straight approach collides", 20-object columns table): fewest followed the relation
+    # to an object it could not take and the domain's costs chose instead, as for ``paper``.
+    clearance: float = 0.0
+    # The hand opened as the pick opens it for this grasp (None: as it stands); fully open, it
+    # hit neighbours the pick's hand passes (a 20-object columns table: no order of picks freed
+    # the target by the relation, where paper's picks retrieved it)
+    fingers: tuple[float, float] | None = None
 
 
 class GraspBlockerCache:
@@ -149,9 +160,43 @@ class GraspBlockerCache:
                     lift.extend(leg[1:])
                     here = pose
                 else:
-                    found.append(GraspMotion(arm, gp.grasp.kind, tuple(densify(approach, step)),
-                                             tuple(densify(lift, step))))
+                    motion = GraspMotion(arm, gp.grasp.kind, tuple(densify(approach, step)), tuple(densify(lift, step)),
+                                         DESCENT_CLEARANCE if gp.grasp.descent > 0.0 else 0.0,
+                                         finger_preshape(arm, gp.grasp.width, PRESHAPE_CHECK_MARGIN))
+                    if self._clear_but_for_objects(object_id, motion, others):
+                        found.append(motion)
         return found
+
+    def _clear_but_for_objects(self, object_id: str, m: GraspMotion, others: frozenset[int]) -> bool:
+        """Whether the motion is free of the table and of the robot itself (the objects ignored): a
+        lift through the other arm is refused by the pick however many objects are moved, so such a
+        grasp frees nothing (left lifts on a 20-object columns table: the relation called an object
+        free that no pick could take, and the domain's costs chose instead)."""
+        world = self.tk.world
+        with world.saved(), self._hand_emptied(m):
+            with world.touching_allowed(m.arm, object_id):
+                if not all(world.is_valid(m.arm, q, others) for q in m.approach):
+                    return False
+            world.set_arm(m.arm, m.lift[0])
+            world.attach(m.arm, object_id)
+            return all(world.is_valid(m.arm, q, others) for q in m.lift)
+
+    @contextmanager
+    def _hand_emptied(self, m: GraspMotion) -> Iterator[None]:
+        """The sweeping hand empty and opened as the pick opens it (inside ``world.saved()``).
+
+        A full hand empties before it picks again: swept empty, not carrying its load into the table
+        (which made the sets, and the order, change with every object held, and no sweep could be
+        carried over while a hand was full)."""
+        world = self.tk.world
+        load = world.held.get(m.arm)
+        if load is not None:
+            world.detach(m.arm)
+            world.set_object_pose(load, PARKED)
+            world.open_fingers(m.arm)
+        if m.fingers is not None:
+            world.set_fingers(m.arm, m.fingers)
+        yield
 
     def _in_the_way(self, object_id: str, m: GraspMotion, only: Sequence[int] | None = None) -> Sweep:
         """The motion swept through the table (``only``: at those configurations, indices along the
@@ -162,26 +207,22 @@ class GraspBlockerCache:
         owners: list[int] = []
         wanted = None if only is None else set(only)
 
-        def check(i: int, q: Config) -> None:
+        def check(i: int, q: Config, clearance: float = 0.0) -> None:
             nonlocal found
             if wanted is None or i in wanted:
                 found |= world.colliding_objects(m.arm, q)
                 parts = world.moving_boxes(m.arm)
+                if clearance > 0.0:
+                    found |= world.objects_within(m.arm, q, clearance, (object_id,))
+                    # grown, so that an object moved to within the clearance is checked again
+                    parts = [([v - clearance for v in lo], [v + clearance for v in hi]) for lo, hi in parts]
                 boxes.extend(parts)
                 owners.extend([i] * len(parts))
 
-        with world.saved():
-            load = world.held.get(m.arm)
-            if load is not None:
-                # A full hand empties before it picks again: sweep it empty and open, not carrying
-                # its load into the table (which made the sets, and the order, change with every
-                # object held, and no sweep could be carried over while a hand was full).
-                world.detach(m.arm)
-                world.set_object_pose(load, PARKED)
-                world.open_fingers(m.arm)
+        with world.saved(), self._hand_emptied(m):
             with world.touching_allowed(m.arm, object_id):
                 for i, q in enumerate(m.approach):
-                    check(i, q)
+                    check(i, q, m.clearance)
             world.set_arm(m.arm, m.lift[0])
             world.attach(m.arm, object_id)
             for i, q in enumerate(m.lift, start=len(m.approach)):
