@@ -27,6 +27,7 @@ from tmp_idan_cli.tmp_interface.grasps import PRESHAPE_CHECK_MARGIN, GraspAccess
 from tmp_idan_cli.tmp_interface.pick import DESCENT_CLEARANCE, grasp_plans
 from tmp_idan_cli.tmp_interface.motions import Config, MotionToolkit, joint_distance
 from tmp_idan_cli.tmp_interface.sweep_reuse import HandState, Placement, Sweep, stacked
+from tmp_idan_cli.world import baxter_model as bm
 
 if TYPE_CHECKING:
     from tmp_idan_cli.world.transforms import Pose
@@ -171,9 +172,12 @@ class GraspBlockerCache:
         """Whether the motion is free of the table and of the robot itself (the objects ignored): a
         lift through the other arm is refused by the pick however many objects are moved, so such a
         grasp frees nothing (left lifts on a 20-object columns table: the relation called an object
-        free that no pick could take, and the domain's costs chose instead)."""
+        free that no pick could take, and the domain's costs chose instead).  The other arm stands
+        at home, where the skills leave it: the motions are cached per object pose, so they must
+        not depend on where the other arm happened to be when first asked."""
         world = self.tk.world
         with world.saved(), self._hand_emptied(m):
+            world.set_arm(m.arm.other, bm.home(m.arm.other))
             with world.touching_allowed(m.arm, object_id):
                 if not all(world.is_valid(m.arm, q, others) for q in m.approach):
                     return False
