@@ -80,35 +80,6 @@ def test_an_object_without_any_grasp_counts_as_pushed_aside() -> None:
     assert fewest_removal("t", blockers_of, rel) == ["p"]
 
 
-# t is free once a goes, and a is clear now; a's other grasp needs d.  t's other grasp needs three.
-REFUSABLE = {"t": [{"a"}, {"b", "c", "e"}], "a": [set(), {"d"}], "b": [set()], "c": [set()], "d": [set()],
-             "e": [set()]}
-
-
-def test_a_refused_object_is_taken_by_a_grasp_that_needs_something_moved_first() -> None:
-    blockers_of, _ = _source(REFUSABLE)
-    assert fewest_removal("t", blockers_of, REFUSABLE) == ["a"]
-    # the skill refused a although its grasp is clear by the relation: d goes first, then a
-    assert fewest_removal("t", blockers_of, REFUSABLE, refused=frozenset({"a"})) == ["d", "a"]
-
-
-def test_a_refused_object_without_another_grasp_is_gone_around() -> None:
-    rel = {"t": [{"a"}, {"b", "c"}], "a": [set()], "b": [set()], "c": [set()]}
-    blockers_of, _ = _source(rel)
-    assert fewest_removal("t", blockers_of, rel, refused=frozenset({"a"})) == ["b", "c"]
-    pushed = {"t": [{"p"}, {"b", "c"}], "p": [], "b": [set()], "c": [set()]}  # no grasp: a push, refused too
-    blockers_of, _ = _source(pushed)
-    assert fewest_removal("t", blockers_of, pushed) == ["p"]
-    assert fewest_removal("t", blockers_of, pushed, refused=frozenset({"p"})) == ["b", "c"]
-
-
-def test_a_refused_target_needs_its_obstructed_grasp_cleared() -> None:
-    rel = {"t": [set(), {"a"}], "a": [set()]}
-    blockers_of, _ = _source(rel)
-    assert fewest_removal("t", blockers_of, rel) == []
-    assert fewest_removal("t", blockers_of, rel, refused=frozenset({"t"})) == ["a"]
-
-
 def test_only_objects_on_the_table_block() -> None:
     blockers_of, _ = _source({"t": [{"gone"}], "gone": [set()]})
     assert fewest_removal("t", blockers_of, ["t"]) == []

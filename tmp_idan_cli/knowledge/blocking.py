@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from itertools import combinations
-from typing import AbstractSet, Callable, Iterable, Mapping, Sequence
+from typing import Callable, Iterable, Mapping, Sequence
 
 # Object id → one set per grasp with IK: the objects in the way of that grasp's approach and lift.
 GraspBlockers = Callable[[str], Sequence[frozenset[str]]]
@@ -89,7 +89,7 @@ def complete(target: str, blockers_of: GraspBlockers, on_table: Iterable[str]) -
 
 def fewest_removal(target: str, blockers_of: GraspBlockers, on_table: Iterable[str],
                    max_nodes: int = MAX_SEARCH_NODES, cost_of: QueryCost | None = None,
-                   extra_asks: int | None = None, refused: AbstractSet[str] = frozenset()) -> list[str] | None:
+                   extra_asks: int | None = None) -> list[str] | None:
     """The shortest removal sequence by picks (``_fewest``).  If none exists (the blockers of the
     target block each other in a cycle, or need the target gone), every object is taken to be
     pushable aside with nothing in its way (pushes are the domain's other way, on a packed table the
@@ -105,18 +105,13 @@ def fewest_removal(target: str, blockers_of: GraspBlockers, on_table: Iterable[s
     one (``None``: no bound, the exact minimum): asking the geometry about an object costs IK of
     every grasp, and on a 64-object table the branches shorter than the first answer pass through
     dozens of objects.  With a bound the answer is still a removal order that frees the target,
-    maybe longer than the minimum.
-
-    ``refused``: objects whose every grasp clear by the relation was tried on this table and refused
-    by the skill (something the relation does not model is in the way, say the motion to the
-    pre-grasp).  Their clear grasps are dropped, so the answer goes through a grasp that needs an
-    object moved first, or another object: the sequence stays one the robot can follow."""
+    maybe longer than the minimum."""
     known: dict[str, tuple[frozenset[str], ...]] = {}
     table = frozenset(on_table)
 
     def grasps(o: str) -> tuple[frozenset[str], ...]:
         if o not in known:
-            known[o] = _useful(o, target, blockers_of(o), table, refused=o in refused)
+            known[o] = _useful(o, target, blockers_of(o), table)
         return known[o]
 
     if _picks_cannot_free(target, grasps, cost_of):
@@ -284,20 +279,16 @@ def _largest_trap(grasps: Mapping[str, tuple[frozenset[str], ...]]) -> set[str]:
     return trap
 
 
-def _useful(o: str, target: str, sets: Sequence[frozenset[str]], table: frozenset[str],
-            refused: bool = False) -> tuple[frozenset[str], ...]:
+def _useful(o: str, target: str, sets: Sequence[frozenset[str]], table: frozenset[str]) -> tuple[frozenset[str], ...]:
     """An object's grasp sets restricted to the table, without those needing the target gone first
     (it is the last to go) and without supersets of another (they never help), smallest first.
 
     An object other than the target without any grasp with IK is taken to go by a push (the
-    domain's other way to clear one), with nothing in its way.  For an object the skills
-    ``refused`` on this table, the grasps clear now (or the push) are dropped first.
+    domain's other way to clear one), with nothing in its way.
     """
     if not sets and o != target:
-        return () if refused else (frozenset(),)  # (a push's room is not modelled)
+        return (frozenset(),)  # (a push's room is not modelled)
     found = {frozenset(s & table) - {o} for s in sets}
-    if refused:
-        found.discard(frozenset())
     if o != target:
         found = {s for s in found if target not in s}
     ordered = sorted(found, key=lambda s: (len(s), sorted(s)))

@@ -17,7 +17,6 @@ from tmp_idan_cli.schema.scenario import Scene
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
 from tmp_idan_cli.knowledge.blocking import BlockingRelation, complete, exhaustive_minimum, explore, fewest_removal
 from tmp_idan_cli.tmp_interface.grasp_blockers import GraspBlockerCache
-from tmp_idan_cli.tmp_interface.refused_grasps import RefusedGrasps
 from tmp_idan_cli.tmp_interface.grasps import PRESHAPE_CHECK_MARGIN, GraspAccess, finger_preshape, grasp_candidates
 from tmp_idan_cli.tmp_interface.motions import Episode, MotionToolkit, acknowledge, joint_distance
 from tmp_idan_cli.tmp_interface.look import HandLook
@@ -83,9 +82,7 @@ class TmpInterface:
         # asks again before every choice; on an unchanged table that is a look-up, not a decision).
         self.decisions_s: list[float] = []
         self.decisions_cpu_s: list[float] = []  # the same decisions' CPU time, which load does not inflate
-        # (configuration, objects refused on it) -> the last answer
-        self._fewest_cache: tuple[tuple[tuple[object, ...], frozenset[str]], list[str]] | None = None
-        self.refused = RefusedGrasps(self.grasp_blockers)  # what fewest's sequence must go around
+        self._fewest_cache: tuple[tuple[object, ...], list[str]] | None = None
 
     def __enter__(self) -> TmpInterface:
         return self
@@ -107,15 +104,13 @@ class TmpInterface:
         if skill is None:
             return acknowledge(AckStatus.EXECUTION_FAILED, task, Episode(), f"unknown skill {task.skill!r}")
         if self._hand_look is None:
+            return self._execute(skill, task)
+        # The wrist cameras look after the action, not between its steps (an arm swung away from
+        # a just-released object knocked it over); the look sees what the action changed.
+        with self.perception.looks_paused():
             ack = self._execute(skill, task)
-        else:
-            # The wrist cameras look after the action, not between its steps (an arm swung away from
-            # a just-released object knocked it over); the look sees what the action changed.
-            with self.perception.looks_paused():
-                ack = self._execute(skill, task)
-            if ack.executions:
-                self.toolkit.refresh()
-        self.refused.note(task, ack)
+        if ack.executions:
+            self.toolkit.refresh()
         return ack
 
     def _execute(self, skill: Any, task: Task) -> Acknowledgement:
@@ -157,13 +152,12 @@ class TmpInterface:
         started, started_cpu = time.perf_counter(), time.process_time()
         target, cache = self.scene.target, self.grasp_blockers
         on_table = cache.begin()
-        refused = self.refused.objects()
-        if self._fewest_cache is not None and self._fewest_cache[0] == (cache.configuration, refused):
+        if self._fewest_cache is not None and self._fewest_cache[0] == cache.configuration:
             return list(self._fewest_cache[1])  # asked again on the same scene: not a decision
         order = fewest_removal(target, cache.blockers_of, on_table, cost_of=cache.query_cost,
-                               extra_asks=FEWEST_EXTRA_ASKS, refused=refused) if target in on_table else None
+                               extra_asks=FEWEST_EXTRA_ASKS) if target in on_table else None
         answer = [] if order is None else [*order, target]
-        self._fewest_cache = ((cache.configuration, refused), answer)
+        self._fewest_cache = (cache.configuration, answer)
         self.decisions_s.append(time.perf_counter() - started)
         self.decisions_cpu_s.append(time.process_time() - started_cpu)
         return list(answer)
