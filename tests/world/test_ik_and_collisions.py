@@ -60,13 +60,20 @@ def test_hand_through_an_object_is_reported(world) -> None:  # type: ignore[no-u
         assert world.is_valid(Arm.LEFT, q, world.object_bodies(["red"]))
 
 
+def _carrying_red(world):  # type: ignore[no-untyped-def]
+    """The left hand at the red cylinder's top, holding it: the arm's joints."""
+    x, y, z = world.object_pose("red")[0]
+    q = solve_ik(world, Arm.LEFT, ((x, y, z + 0.035), DOWN), bm.home(Arm.LEFT))
+    assert q is not None
+    world.set_arm(Arm.LEFT, q)
+    world.attach(Arm.LEFT, "red")
+    return q
+
+
 def test_a_carried_object_collides_with_the_table(world) -> None:  # type: ignore[no-untyped-def]
     with world.saved():
         x, y, z = world.object_pose("red")[0]
-        q = solve_ik(world, Arm.LEFT, ((x, y, z + 0.035), DOWN), bm.home(Arm.LEFT))
-        assert q is not None
-        world.set_arm(Arm.LEFT, q)
-        world.attach(Arm.LEFT, "red")
+        q = _carrying_red(world)
         low = solve_ik(world, Arm.LEFT, ((x, y, z + 0.0), DOWN), q)
         assert low is not None
         assert not world.is_valid(Arm.LEFT, low)  # the carried cylinder is pushed into the table
@@ -143,11 +150,7 @@ def test_objects_within_a_clearance_of_the_arm_are_found(world) -> None:  # type
 
 def test_a_carried_object_can_be_kept_clear_of_the_others_by_a_distance(world) -> None:  # type: ignore[no-untyped-def]
     with world.saved():
-        x, y, z = world.object_pose("red")[0]
-        q = solve_ik(world, Arm.LEFT, ((x, y, z + 0.035), DOWN), bm.home(Arm.LEFT))
-        assert q is not None
-        world.set_arm(Arm.LEFT, q)
-        world.attach(Arm.LEFT, "red")
+        q = _carrying_red(world)
         bx, by, bz = world.object_pose("b1")[0]
         top = bz + 0.06  # b1 is 12 cm tall; the carried cylinder's base is 9.5 cm below the gripper
 
