@@ -102,10 +102,15 @@ def test_storage_slots_are_deterministic_and_skip_occupied_ones() -> None:
     assert slots == storage_slots(pad) and len(slots) >= 4
     assert all(pad.contains(x, y) for x, y in slots)
     free = free_slots(pad, [(slots[0][0], slots[0][1], 0.02)], 0.02)
-    # the neighbours, one pitch away, stay free for a 2 cm cylinder, but come after the others
+    # the neighbours, one pitch away, stay free for a 2 cm cylinder
     assert sorted(free) == sorted(slots[1:])
-    crowded = [s for s in slots[1:] if math.dist(s, slots[0]) < 1.5 * SLOT_PITCH]
-    assert crowded and free[-len(crowded):] == crowded
+    # the line beside the table (least |y|) comes last; before it, the neighbours after the others
+    inner = min(abs(y) for _, y in slots)
+    outer = [s for s in free if abs(s[1]) > inner + 1e-9]
+    assert outer and free[:len(outer)] == outer
+    assert all(abs(y) < inner + 1e-9 for _, y in free[len(outer):])
+    crowded = [s for s in outer if math.dist(s, slots[0]) < 1.5 * SLOT_PITCH]
+    assert crowded and outer[-len(crowded):] == crowded
 
 
 def test_gripper_targets_put_the_object_where_asked() -> None:

@@ -38,12 +38,17 @@ def free_slots(region: Region, occupied: Iterable[tuple[float, float, float]], r
 
     Least crowded first (fewest stored objects within one and a half pitches), then in grid
     order: a hand setting an object down beside a neighbour 6 cm away can knock it over, so the
-    storage fills every other slot before it packs them.
+    storage fills every other slot before it packs them.  The line of slots nearest the robot's
+    middle (least |y|, beside the table) comes last of all: a side grasp on the table's near
+    half hangs the forearm over it (side-only-64, 30 objects stored: a box in that line was all
+    that stood in the way of the target's one grasp).
     """
     occ = list(occupied)
-    free = [s for s in storage_slots(region) if all(math.dist(s, (x, y)) > r + radius + SLOT_CLEARANCE for x, y, r in occ)]
+    grid = storage_slots(region)
+    inner = min(round(abs(y), 4) for _, y in grid)
+    free = [s for s in grid if all(math.dist(s, (x, y)) > r + radius + SLOT_CLEARANCE for x, y, r in occ)]
     crowding = {s: sum(1 for x, y, _ in occ if math.dist(s, (x, y)) < 1.5 * SLOT_PITCH) for s in free}
-    return sorted(free, key=lambda s: crowding[s])
+    return sorted(free, key=lambda s: (round(abs(s[1]), 4) == inner, crowding[s]))
 
 
 def goal_positions(region: Region) -> list[tuple[float, float]]:
