@@ -303,11 +303,7 @@ class PlanningWorld(ClientQueries):
         skip = self.object_bodies(exclude)
         candidates: set[int] = set()
         for link in self._shaped_links(arm):
-            lo, hi = p.getAABB(self.robot, link, physicsClientId=c)
-            grown = ([v - distance for v in lo], [v + distance for v in hi])
-            for body, _ in p.getOverlappingObjects(*grown, physicsClientId=c) or ():
-                if body in self._object_of_body and body not in skip:
-                    candidates.add(body)
+            candidates |= self._objects_near_box(p.getAABB(self.robot, link, physicsClientId=c), distance, skip)
         return {self._object_of_body[b] for b in candidates
                 if p.getClosestPoints(self.robot, b, distance, physicsClientId=c)}
 
@@ -320,12 +316,17 @@ class PlanningWorld(ClientQueries):
         p, c = self.p, self.client
         self.set_arm(arm, q)
         self._carry()
-        lo, hi = p.getAABB(held.body, physicsClientId=c)
-        grown = ([v - distance for v in lo], [v + distance for v in hi])
-        loads = {h.body for h in self._held.values()}
-        candidates = {body for body, _ in p.getOverlappingObjects(*grown, physicsClientId=c) or ()
-                      if body in self._object_of_body and body not in loads}
+        loads = frozenset(h.body for h in self._held.values())
+        candidates = self._objects_near_box(p.getAABB(held.body, physicsClientId=c), distance, loads)
         return frozenset(b for b in candidates if p.getClosestPoints(held.body, b, distance, physicsClientId=c))
+
+    def _objects_near_box(self, box: tuple[Sequence[float], Sequence[float]], distance: float,
+                          skip: frozenset[int]) -> set[int]:
+        """Bodies of the objects (but ``skip``) whose bounding boxes come within ``distance`` of ``box``."""
+        lo, hi = box
+        grown = ([v - distance for v in lo], [v + distance for v in hi])
+        return {body for body, _ in self.p.getOverlappingObjects(*grown, physicsClientId=self.client) or ()
+                if body in self._object_of_body and body not in skip}
 
     def object_bodies(self, object_ids: Iterable[str]) -> frozenset[int]:
         return frozenset(self.bodies.objects[o] for o in object_ids if o in self.bodies.objects)
