@@ -101,7 +101,9 @@ def test_storage_slots_are_deterministic_and_skip_occupied_ones() -> None:
     slots = storage_slots(pad)
     assert slots == storage_slots(pad) and len(slots) >= 4
     assert all(pad.contains(x, y) for x, y in slots)
-    free = free_slots(pad, [(slots[0][0], slots[0][1], 0.02)], 0.02)
+    stored = [(slots[0][0], slots[0][1], 0.02)]
+    table_beside = region((0.625, 0.0), (0.35, 0.90), -0.10)  # x 0.45..0.80: overlaps the pad's x
+    free = free_slots(pad, stored, 0.02, beside=table_beside)
     # the neighbours, one pitch away, stay free for a 2 cm cylinder
     assert sorted(free) == sorted(slots[1:])
     # the line beside the table (least |y|) comes last; before it, the neighbours after the others
@@ -111,6 +113,13 @@ def test_storage_slots_are_deterministic_and_skip_occupied_ones() -> None:
     assert all(abs(y) < inner + 1e-9 for _, y in free[len(outer):])
     crowded = [s for s in outer if math.dist(s, slots[0]) < 1.5 * SLOT_PITCH]
     assert crowded and outer[-len(crowded):] == crowded
+    # a table that begins beyond the pad (a shelf at x 0.70..0.95): crowding alone orders the slots,
+    # so an uncrowded slot of the inner line comes before the crowded ones
+    shelf = region((0.825, 0.0), (0.25, 0.90), -0.10)
+    beyond = free_slots(pad, stored, 0.02, beside=shelf)
+    assert beyond == free_slots(pad, stored, 0.02) and sorted(beyond) == sorted(free)
+    first_crowded = min(beyond.index(s) for s in crowded)
+    assert any(abs(s[1]) < inner + 1e-9 and s not in crowded for s in beyond[:first_crowded])
 
 
 def test_gripper_targets_put_the_object_where_asked() -> None:

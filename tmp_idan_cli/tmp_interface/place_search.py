@@ -46,7 +46,7 @@ def spots_in(tk: MotionToolkit, oid: str, where: Place, arm: Arm = Arm.RIGHT) ->
         region = scene.storage
         occupied = [(s.position[0], s.position[1], s.spec.footprint_radius)
                     for s in tk.kb.observation.objects.values() if s.id != oid and region.contains(*s.position[:2], -0.05)]
-        return free_slots(region, occupied, radius), region.height
+        return free_slots(region, occupied, radius, beside=scene.table), region.height
     if where is Place.TABLE:
         occupied = [(s.position[0], s.position[1], s.spec.footprint_radius)
                     for s in tk.kb.observation.objects.values() if s.id != oid]

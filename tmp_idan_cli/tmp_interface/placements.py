@@ -33,22 +33,32 @@ def storage_slots(region: Region) -> list[tuple[float, float]]:
     return sorted(slots, key=lambda s: (-round(s[0], 4), round(abs(s[1]), 4)))
 
 
-def free_slots(region: Region, occupied: Iterable[tuple[float, float, float]], radius: float) -> list[tuple[float, float]]:
+def free_slots(region: Region, occupied: Iterable[tuple[float, float, float]], radius: float,
+               *, beside: Region | None = None) -> list[tuple[float, float]]:
     """Slots no object (given as x, y, footprint radius) overlaps once ``radius`` is placed there.
 
     Least crowded first (fewest stored objects within one and a half pitches), then in grid
     order: a hand setting an object down beside a neighbour 6 cm away can knock it over, so the
-    storage fills every other slot before it packs them.  The line of slots nearest the robot's
-    middle (least |y|, beside the table) comes last of all: a side grasp on the table's near
-    half hangs the forearm over it (side-only-64, 30 objects stored: a box in that line was all
-    that stood in the way of the target's one grasp).
+    storage fills every other slot before it packs them.  Given the table (``beside``) and a
+    storage that lies beside it (their x ranges overlap), the storage's line nearest the robot's
+    middle (least |y|) comes last of all: a side grasp on the table's near half hangs the forearm
+    over it (side-only-64, 30 objects stored: a box in that line was all that stood in the way of
+    the target's one grasp).  A table that begins beyond the storage (shelf-30) hangs no forearm
+    there, and its storage keeps the crowding order: with that line last, shelf-30 stored
+    elsewhere, grasps later in the run went otherwise and it ended at its depth limit.
     """
     occ = list(occupied)
     grid = storage_slots(region)
-    inner = min(round(abs(y), 4) for _, y in grid)
     free = [s for s in grid if all(math.dist(s, (x, y)) > r + radius + SLOT_CLEARANCE for x, y, r in occ)]
     crowding = {s: sum(1 for x, y, _ in occ if math.dist(s, (x, y)) < 1.5 * SLOT_PITCH) for s in free}
+    if beside is None or not _overlap(region.x_range, beside.x_range):
+        return sorted(free, key=lambda s: crowding[s])
+    inner = min(round(abs(y), 4) for _, y in grid)
     return sorted(free, key=lambda s: (round(abs(s[1]), 4) == inner, crowding[s]))
+
+
+def _overlap(a: tuple[float, float], b: tuple[float, float]) -> bool:
+    return a[0] < b[1] and b[0] < a[1]
 
 
 def goal_positions(region: Region) -> list[tuple[float, float]]:
