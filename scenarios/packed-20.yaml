@@ -5,7 +5,7 @@
 domain: ../domains/baxter-clutter.yaml
 seed: 220                           # planner seed (OMPL's RNG): runs reproduce
 description: Retrieve a target from 20 densely packed objects (hexagonal lattice, 6-12 mm gaps).
-limits: {depth: 30, motion_time_s: 1.0}  # not solved yet (README, "Dense runs"): 30 graphs bound the wait
+limits: {depth: 30, motion_time_s: 1.0}  # solved at d = 1 since 2026-12-21 (README, "Dense runs")
 grasps: [top, side]
 clutter:
   count: 20

@@ -6,7 +6,7 @@
 domain: ../domains/baxter-clutter.yaml
 seed: 330                           # planner seed (OMPL's RNG): runs reproduce
 description: Retrieve a target from the back rows of a shelf, side grasps only beneath a board.
-limits: {depth: 30, motion_time_s: 1.0}  # solved at d = 21 (README, "Dense runs")
+limits: {depth: 30, motion_time_s: 1.0}  # solved at d = 20 idle (README, "Dense runs"); under load see there
 grasps: [side]                      # top grasps are impossible beneath the board
 # The shelf is shallower and further back than the default table (x 0.66..0.91): a horizontal hand
 # reaches x 0.55..0.92 at this height, and must carry objects out past the board's front edge.
