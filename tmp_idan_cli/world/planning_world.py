@@ -310,12 +310,19 @@ class PlanningWorld(ClientQueries):
     def near_the_load(self, arm: Arm, q: Sequence[float], distance: float) -> frozenset[int]:
         """Bodies of the objects closer than ``distance`` to what the arm carries at ``q`` (none if
         it carries nothing); as ``objects_within``, only those whose bounding boxes come that near are asked."""
+        if arm not in self._held:
+            return frozenset()
+        self.set_arm(arm, q)
+        self._carry()
+        return self.near_the_load_as_it_stands(arm, distance)
+
+    def near_the_load_as_it_stands(self, arm: Arm, distance: float) -> frozenset[int]:
+        """``near_the_load`` with the arm and its load where they already are (after ``is_valid``
+        at the same configuration: a motion's checks do not move the arm twice)."""
         held = self._held.get(arm)
         if held is None:
             return frozenset()
         p, c = self.p, self.client
-        self.set_arm(arm, q)
-        self._carry()
         loads = frozenset(h.body for h in self._held.values())
         candidates = self._objects_near_box(p.getAABB(held.body, physicsClientId=c), distance, loads)
         return frozenset(b for b in candidates if p.getClosestPoints(held.body, b, distance, physicsClientId=c))
@@ -357,4 +364,6 @@ class ArmSpace:
         self.checks += 1
         if not self.world.is_valid(self.arm, q, self.ignored):
             return False
-        return not self.load_clearance or self.world.near_the_load(self.arm, q, self.load_clearance) <= self._load_may_near
+        # is_valid left the arm at q and its load carried there
+        return (not self.load_clearance
+                or self.world.near_the_load_as_it_stands(self.arm, self.load_clearance) <= self._load_may_near)
