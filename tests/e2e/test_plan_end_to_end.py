@@ -108,3 +108,19 @@ def test_depth_limit_ends_the_run_with_exit_1(monkeypatch: pytest.MonkeyPatch) -
     assert result.exit_code == 1, result.output
     data = json.loads(result.stdout)
     assert data["status"] == "depth_limit" and data["depth"] == 1 and not data["solved"]
+
+
+def test_queries_ended_by_the_clock_are_reported(tmp_path: Path) -> None:
+    # A bound no query can meet (a microsecond for a million checks): every query ends on the clock,
+    # as on a heavily loaded machine, and the run says so rather than passing it off as reproducible.
+    text = (ROOT / "scenarios" / "target-free.yaml").read_text()
+    text = text.replace("../domains/", f"{ROOT / 'domains'}/").replace(
+        "limits: {depth: 5}", "limits: {depth: 1, motion_time_s: 0.000001, motion_checks: 1000000}")
+    scenario = tmp_path / "slow-machine.yaml"
+    scenario.write_text(text)
+    result = CliRunner().invoke(cli, ["plan", "--json", str(scenario)], catch_exceptions=False)
+    data = json.loads(result.stdout)
+    assert data["motion_planning_attempts"] > 0
+    assert data["motion_queries_cut_by_clock"] == data["motion_planning_attempts"]
+    attempts = [a for e in data["events"] if e["type"] == "Acknowledged" for a in e["ack"]["attempts"]]
+    assert attempts and all(a["cut_by_clock"] for a in attempts)

@@ -77,12 +77,13 @@ class ScriptedExecutor:
     """Answers tasks from a script and fails the test on any task it did not expect."""
 
     def __init__(self, scene: TableScene, script: Sequence[Step], sleep_s: float = 0.0,
-                 interrupt_at: int | None = None):
+                 interrupt_at: int | None = None, cut_by_clock: bool = False):
         self.scene = scene
         self.script = list(script)
         self.sent: list[Task] = []
         self.sleep_s = sleep_s
         self.interrupt_at = interrupt_at
+        self.cut_by_clock = cut_by_clock  # every motion query ended by the clock, as on a loaded machine
 
     def execute(self, task: Task) -> Acknowledgement:
         if self.interrupt_at is not None and len(self.sent) == self.interrupt_at:
@@ -97,7 +98,7 @@ class ScriptedExecutor:
         if status is OK and task.skill == "place" and task.to in (Place.STORAGE, Place.GOAL):
             self.scene.on_table.remove(task.object_id)
         attempt = MotionAttempt("RRTConnect", task.arm, task.skill, status is not NO_PLAN, 0.01, 42,
-                                1.5 if status is not NO_PLAN else None)
+                                1.5 if status is not NO_PLAN else None, cut_by_clock=self.cut_by_clock)
         attempts = () if status is NO_IK else (attempt,)
         executions = 1 if status in (OK, EXEC_FAILED) else 0
         return Acknowledgement(status, task, status.value, attempts, executions, 0.25 * executions)

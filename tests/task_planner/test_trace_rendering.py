@@ -27,10 +27,10 @@ def _console() -> tuple[Console, io.StringIO]:
     return Console(file=out, width=200, color_system=None, highlight=False), out
 
 
-def _run(observer: object) -> PlanResult:
+def _run(observer: object, cut_by_clock: bool = False) -> PlanResult:
     scene = TableScene("red", _terms("b1", "b2", "b3"))
-    return run_plan(pick_only_domain(), scene, ScriptedExecutor(scene, list(GROWTH_SCRIPT)), depth_limit=10,
-                    observer=observer)  # type: ignore[arg-type]
+    executor = ScriptedExecutor(scene, list(GROWTH_SCRIPT), cut_by_clock=cut_by_clock)
+    return run_plan(pick_only_domain(), scene, executor, depth_limit=10, observer=observer)  # type: ignore[arg-type]
 
 
 def test_the_trace_names_every_graph_choice_exclusion_and_acknowledgement() -> None:
@@ -117,3 +117,26 @@ def test_an_unsolved_run_says_why_and_where_the_target_is() -> None:
     assert f"not solved ({result.status.value})" in text
     assert "objects moved, in order" not in text
     assert "simulator: target not in the goal area; 0 in storage, 2 on the table" in text
+
+
+def test_queries_the_clock_cut_are_counted_shown_and_left_out_of_goldens() -> None:
+    console, out = _console()
+    result = _run(TraceRenderer(console), cut_by_clock=True)
+    assert result.counts.motion_attempts > 0 and result.counts.motion_cut_by_clock == result.counts.motion_attempts
+    assert "      motion RRTConnect left pick: failed 10.0 ms, 42 checks, cut by the clock" in out.getvalue().splitlines()
+    summary, text = _console()
+    render_summary(summary, _report(result, None))
+    assert f"{result.counts.motion_attempts} motion queries ended on the clock" in text.getvalue()
+    data = _report(result, None).to_json()
+    assert data["motion_queries_cut_by_clock"] == result.counts.motion_attempts
+    assert "motion_queries_cut_by_clock" not in ev.drop_timings(data)  # the machine's, not the plan's
+    assert all("cut_by_clock" not in a for e in ev.drop_timings(data)["events"] if e["type"] == "Acknowledged"
+               for a in e["ack"]["attempts"])
+
+
+def test_a_run_the_clock_never_cut_says_nothing_of_it() -> None:
+    result = _run(None)
+    assert result.counts.motion_cut_by_clock == 0
+    console, out = _console()
+    render_summary(console, _report(result, None))
+    assert "ended on the clock" not in out.getvalue()

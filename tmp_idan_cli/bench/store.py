@@ -41,7 +41,7 @@ CSV_COLUMNS: tuple[str, ...] = (
     "perception_size_error_median_mm", "perception_size_error_max_mm", "perception_seen_at_start",
     "perception_observation_s", "scene", "objects_pushed", "minimum", "from_minimum", "decisions",
     "decision_median_s", "decision_max_s", "error", "cpu_s", "decision_cpu_first_s", "decision_cpu_median_s",
-    "decision_cpu_max_s",
+    "decision_cpu_max_s", "mp_cut_by_clock",
 )
 
 # fields that measure time or memory: they differ between two runs of the same seed by nature

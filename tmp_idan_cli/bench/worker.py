@@ -93,6 +93,7 @@ def _our_run(spec: RunSpec) -> dict[str, Any]:
         "tp_graph_with_geometry_median_ms": median_ms(engine),
         "mp_s": c.motion_planning_s,
         "mp_attempts": c.motion_attempts,
+        "mp_cut_by_clock": c.motion_cut_by_clock,  # queries the clock ended: the row may not reproduce
         "mp_attempt_median_ms": median_ms(timeline.attempt_s),
         "executions": c.executions,
         "execution_s": c.execution_s,

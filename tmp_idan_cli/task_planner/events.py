@@ -33,6 +33,7 @@ def attempt_json(attempt: MotionAttempt) -> dict[str, Any]:
         "validity_checks": attempt.validity_checks,
         "path_length": attempt.path_length,
         "time_s": attempt.time_s,
+        "cut_by_clock": attempt.cut_by_clock,
     }
 
 
@@ -197,10 +198,14 @@ PlanEvent = Union[
 Observer = Callable[[PlanEvent], None]
 
 
+# What the machine's speed decides besides the ``*_s`` timings: whether the clock cut a query.
+CLOCK_FIELDS = frozenset({"cut_by_clock", "motion_cut_by_clock", "motion_queries_cut_by_clock"})
+
+
 def drop_timings(value: Any) -> Any:
-    """A copy of an event's JSON without the ``*_s`` fields, for golden comparisons."""
+    """A copy of an event's JSON without the ``*_s`` fields and the clock's cuts, for golden comparisons."""
     if isinstance(value, dict):
-        return {k: drop_timings(v) for k, v in value.items() if not k.endswith("_s")}
+        return {k: drop_timings(v) for k, v in value.items() if not k.endswith("_s") and k not in CLOCK_FIELDS}
     if isinstance(value, list):
         return [drop_timings(v) for v in value]
     return value

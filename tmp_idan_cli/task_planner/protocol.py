@@ -45,6 +45,9 @@ class MotionAttempt:
     time_s: float
     validity_checks: int
     path_length: float | None = None
+    # The wall-clock bound ended the query before its check budget (a loaded machine): its answer,
+    # and so the run, may differ from an idle machine's with the same seed.
+    cut_by_clock: bool = False
 
 
 @dataclass(frozen=True)

@@ -43,6 +43,7 @@ class PlanCounts:
     tasks_sent: int = 0
     motion_attempts: int = 0  # motion-planner queries, summed from the acknowledgements
     motion_solved: int = 0
+    motion_cut_by_clock: int = 0  # of them, ended by the wall clock before their check budget
     executions: int = 0  # trajectories executed, summed from the acknowledgements
     motion_planning_s: float = 0.0
     execution_s: float = 0.0

@@ -26,6 +26,7 @@ class _Tally:
     tasks_sent: int = 0
     motion_attempts: int = 0
     motion_solved: int = 0
+    motion_cut_by_clock: int = 0
     executions: int = 0
     motion_planning_s: float = 0.0
     execution_s: float = 0.0
@@ -90,6 +91,7 @@ class RunState:
         c.tasks_sent += 1
         c.motion_attempts += len(ack.attempts)
         c.motion_solved += sum(1 for a in ack.attempts if a.solved)
+        c.motion_cut_by_clock += sum(1 for a in ack.attempts if a.cut_by_clock)
         c.motion_planning_s += sum(a.time_s for a in ack.attempts)
         c.executions += ack.executions
         c.execution_s += ack.execution_s

@@ -169,7 +169,7 @@ class MotionToolkit:
                                  max_checks=checks, seed=self.next_seed(), cancel=self.cancel)
         episode.attempts.append(MotionAttempt(planner=result.planner, arm=arm, purpose=purpose, solved=result.solved,
                                               time_s=result.time_s, validity_checks=result.validity_checks,
-                                              path_length=result.path_length))
+                                              path_length=result.path_length, cut_by_clock=result.hit_time_limit))
         if not result.solved:
             self.failed[(arm, purpose)] = self.failed.get((arm, purpose), 0) + 1
         return result.path if result.solved else None

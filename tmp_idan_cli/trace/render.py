@@ -78,8 +78,9 @@ class TraceRenderer:
         ack = e.ack
         for a in ack.attempts:
             result = "[green]solved[/]" if a.solved else "[yellow]failed[/]"
+            cut = ", [yellow]cut by the clock[/]" if a.cut_by_clock else ""
             self._print(
-                f"motion {a.planner} {a.arm.value} {a.purpose}: {result} {_ms(a.time_s)}, {a.validity_checks} checks",
+                f"motion {a.planner} {a.arm.value} {a.purpose}: {result} {_ms(a.time_s)}, {a.validity_checks} checks{cut}",
                 3,
             )
         if ack.executions:

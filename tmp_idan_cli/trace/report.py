@@ -89,6 +89,7 @@ class RunReport:
             "motion_planning_s": c.motion_planning_s,
             "motion_planning_attempts": c.motion_attempts,
             "motion_plans_solved": c.motion_solved,
+            "motion_queries_cut_by_clock": c.motion_cut_by_clock,
             "motion_executions": c.executions,
             "execution_s": c.execution_s,
             "graphs": c.graphs,
@@ -124,6 +125,7 @@ def render_summary(console: Any, report: RunReport) -> None:
         ("knowledge-base and blocker queries (s)", f"{c.scene_query_s:.3f}"),
         ("motion planning (s)", f"{c.motion_planning_s:.3f}"),
         ("motion-planning attempts", str(c.motion_attempts)),
+        ("  cut by the clock", str(c.motion_cut_by_clock)),
         ("motion executions", str(c.executions)),
         ("execution (s)", f"{c.execution_s:.2f}"),
         ("wall time (s)", f"{report.wall_s:.1f}"),
@@ -131,6 +133,10 @@ def render_summary(console: Any, report: RunReport) -> None:
     for name, value in rows:
         table.add_row(name, value)
     console.print(table)
+    if c.motion_cut_by_clock:
+        console.print(f"[yellow]{c.motion_cut_by_clock} motion queries ended on the clock before their check budget[/] "
+                      "(the machine was slower than the budget assumes): this run may not reproduce with the same "
+                      "seed. Set limits.motion_checks and a larger limits.motion_time_s to make the count the bound.")
 
     if r.moved:
         moved = Table(title="objects moved, in order", title_justify="left")
