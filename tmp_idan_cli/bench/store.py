@@ -23,6 +23,7 @@ from typing import Any, Iterable
 
 from tmp_idan_cli.errors import TmpIdanError
 from tmp_idan_cli.files import write_atomically
+from tmp_idan_cli.task_planner.events import CLOCK_FIELDS
 
 JSON_NAME = "runs.json"
 CSV_NAME = "runs.csv"
@@ -59,10 +60,10 @@ def row_key(row: dict[str, Any]) -> RowKey:
 
 
 def without_timings(value: Any) -> Any:
-    """A row (or part of one) with every timing and memory field dropped, for comparing runs."""
+    """A row (or part of one) with every timing and memory field dropped (and the clock's cuts), for comparing runs."""
     if isinstance(value, dict):
         return {k: without_timings(v) for k, v in value.items()
-                if not k.endswith(TIMING_SUFFIXES + ("traceback",))}
+                if not k.endswith(TIMING_SUFFIXES + ("traceback",)) and k not in CLOCK_FIELDS}
     if isinstance(value, list):
         return [without_timings(v) for v in value]
     return value

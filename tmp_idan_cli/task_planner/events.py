@@ -198,8 +198,9 @@ PlanEvent = Union[
 Observer = Callable[[PlanEvent], None]
 
 
-# What the machine's speed decides besides the ``*_s`` timings: whether the clock cut a query.
-CLOCK_FIELDS = frozenset({"cut_by_clock", "motion_cut_by_clock", "motion_queries_cut_by_clock"})
+# What the machine's speed decides besides the ``*_s`` timings: whether the clock cut a query
+# (in events, the report and the bench's rows).
+CLOCK_FIELDS = frozenset({"cut_by_clock", "motion_cut_by_clock", "motion_queries_cut_by_clock", "mp_cut_by_clock"})
 
 
 def drop_timings(value: Any) -> Any:
