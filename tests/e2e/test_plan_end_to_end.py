@@ -116,6 +116,7 @@ def test_queries_ended_by_the_clock_are_reported(tmp_path: Path) -> None:
     text = (ROOT / "scenarios" / "target-free.yaml").read_text()
     text = text.replace("../domains/", f"{ROOT / 'domains'}/").replace(
         "limits: {depth: 5}", "limits: {depth: 1, motion_time_s: 0.000001, motion_checks: 1000000}")
+    text = "\n".join(line for line in text.splitlines() if "id: red" in line or "id:" not in line)  # the target alone
     scenario = tmp_path / "slow-machine.yaml"
     scenario.write_text(text)
     result = CliRunner().invoke(cli, ["plan", "--json", str(scenario)], catch_exceptions=False)
