@@ -246,9 +246,18 @@ class PlanningWorld(ClientQueries):
 
     def colliding_objects(self, arm: Arm, q: Sequence[float]) -> set[str]:
         """Objects the robot or its load penetrates with the arm at ``q`` (for blocker analysis)."""
+        return self._objects_in(self.contacts_at(arm, q))
+
+    def validity_and_colliding_objects(self, arm: Arm, q: Sequence[float],
+                                       ignored: frozenset[int] = frozenset()) -> tuple[bool, set[str]]:
+        """``is_valid(arm, q, ignored)`` and ``colliding_objects(arm, q)`` from one collision query."""
+        contacts = self.contacts_at(arm, q)
+        return all(cp[1] in ignored or cp[2] in ignored for cp in contacts), self._objects_in(contacts)
+
+    def _objects_in(self, contacts: list[tuple]) -> set[str]:  # type: ignore[type-arg]
         found: set[str] = set()
         held_bodies = {h.body for h in self._held.values()}
-        for cp in self.contacts_at(arm, q):
+        for cp in contacts:
             a, b = cp[1], cp[2]
             for mine, other in ((a, b), (b, a)):
                 if (mine == self.robot or mine in held_bodies) and other in self._object_of_body and other not in held_bodies:
@@ -292,18 +301,22 @@ class PlanningWorld(ClientQueries):
             touched.add(self._object_of_body[other])
         return touched
 
-    def objects_within(self, arm: Arm, q: Sequence[float], distance: float, exclude: Iterable[str] = ()) -> set[str]:
+    def objects_within(self, arm: Arm, q: Sequence[float], distance: float, exclude: Iterable[str] = (),
+                       *, link_boxes: Sequence[tuple[Sequence[float], Sequence[float]]] | None = None) -> set[str]:
         """Objects the arm comes closer to than ``distance`` at ``q`` (a clearance check).
 
         ``getClosestPoints`` costs about a millisecond an object, so only the objects whose bounding
-        boxes overlap the arm's links' (grown by ``distance``) are asked.
+        boxes overlap the arm's links' (grown by ``distance``) are asked.  ``link_boxes``: those
+        boxes read already (``moving_boxes`` of an empty hand) with the arm standing at ``q``.
         """
         p, c = self.p, self.client
-        self.set_arm(arm, q)
+        if link_boxes is None:
+            self.set_arm(arm, q)
+            link_boxes = [p.getAABB(self.robot, link, physicsClientId=c) for link in self._shaped_links(arm)]
         skip = self.object_bodies(exclude)
         candidates: set[int] = set()
-        for link in self._shaped_links(arm):
-            candidates |= self._objects_near_box(p.getAABB(self.robot, link, physicsClientId=c), distance, skip)
+        for box in link_boxes:
+            candidates |= self._objects_near_box(box, distance, skip)
         return {self._object_of_body[b] for b in candidates
                 if p.getClosestPoints(self.robot, b, distance, physicsClientId=c)}
 
