@@ -110,9 +110,45 @@ def test_a_full_hand_is_swept_as_if_empty(ring) -> None:  # type: ignore[no-unty
     cache.begin()
     world = ring.world
     motion = next(m for m in cache.motions("red") if m.arm is Arm.LEFT)
-    empty = cache._in_the_way("red", motion).hits
+    empty = cache.sweeper.in_the_way("red", motion, cache.table).hits
     with world.saved():
         world.attach(Arm.LEFT, "far")  # as if the left hand had just picked it
-        full = cache._in_the_way("red", motion).hits
+        full = cache.sweeper.in_the_way("red", motion, cache.table).hits
         assert world.held == {Arm.LEFT: "far"}  # the sweep leaves the hand as it found it
     assert full == empty
+
+
+def test_one_pass_checks_and_sweeps_as_the_two_passes_do(ring) -> None:  # type: ignore[no-untyped-def]
+    """The check for the table and the robot (the other arm at home) and the sweep (the other arm as
+    it stands) made in one collision query per configuration: the same motions, the same sets, the
+    same boxes, as the two passes made one after the other."""
+    one, two = GraspBlockerCache(ring.toolkit), GraspBlockerCache(ring.toolkit)
+    on_table = one.begin()
+    two.begin()
+    assert one._one_pass == {Arm.LEFT: True, Arm.RIGHT: True}  # the arms at home, away from the table
+    two._one_pass = {}  # the two passes, as before the one pass
+    assert _sets(one, on_table) == _sets(two, on_table)
+    assert {o: one.motions(o) for o in on_table} == {o: two.motions(o) for o in on_table}
+    assert one._sweeps.keys() == two._sweeps.keys() and one._sweeps
+    for key, sweep in one._sweeps.items():
+        other = two._sweeps[key]
+        assert sweep.hits == other.hits and sweep.hand == other.hand
+        assert np.array_equal(sweep.boxes, other.boxes) and np.array_equal(sweep.owners, other.owners)
+
+
+def test_one_pass_is_refused_for_an_arm_whose_other_arm_holds_something(ring) -> None:  # type: ignore[no-untyped-def]
+    cache = GraspBlockerCache(ring.toolkit)
+    with ring.world.saved():
+        ring.world.attach(Arm.LEFT, "far")  # a load moves with its arm: the right arm's need two passes
+        assert cache.sweeper.apart_from_objects() == {Arm.LEFT: True, Arm.RIGHT: False}
+    assert cache.sweeper.apart_from_objects() == {Arm.LEFT: True, Arm.RIGHT: True}
+
+
+def test_one_pass_is_refused_for_an_arm_whose_other_arm_stands_at_an_object(ring) -> None:  # type: ignore[no-untyped-def]
+    cache = GraspBlockerCache(ring.toolkit)
+    cache.begin()
+    motion = cache.motions("red")[0]
+    with ring.world.saved():
+        ring.world.set_arm(motion.arm, motion.approach[-1])  # its hand around red
+        apart = cache.sweeper.apart_from_objects()
+    assert apart == {motion.arm.other: False, motion.arm: True}

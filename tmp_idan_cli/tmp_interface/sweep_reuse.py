@@ -74,6 +74,17 @@ class Sweep:
             touched.update(self.owners[touching(self.boxes, box_of(o))].tolist())
         return Recheck(self.hits - moved, frozenset(moved_on_table), tuple(sorted(touched)))
 
+    def joined(self, then: Sweep) -> Sweep:
+        """This sweep followed by ``then`` (its configurations numbered after this one's), on the same table."""
+        return Sweep(self.hits | then.hits, self.placements, self.hand, np.vstack([self.boxes, then.boxes]),
+                     np.concatenate([self.owners, then.owners]))
+
+
+def grown(box: Box, distance: float) -> Box:
+    """The box with ``distance`` added on every side."""
+    lo, hi = box
+    return [v - distance for v in lo], [v + distance for v in hi]
+
 
 def touching(boxes: np.ndarray, box: Box) -> np.ndarray:
     """A mask of the ``boxes`` that ``box``, grown by ``BOX_MARGIN``, overlaps."""
