@@ -8,8 +8,9 @@ approach, nearer than the pick's clearance), and whether anything else is (the t
 no removal frees such a grasp; asked with the other arm at home, where the skills leave it).
 Asked apart they cost two collision queries a configuration; ``checked_sweep`` answers both from
 one where the other arm is clear of every object both at home and as it stands
-(``apart_from_objects``), so that its place changes neither answer: on a 64-object columns table
-the first decision's collision queries fell from 123 k to 68 k, its sets and boxes unchanged.
+(``apart_from_objects``), so that its place changes neither answer: on a 20-object columns table
+the first decision's collision queries fell from 46.5 k to 23.8 k, its sets and boxes unchanged
+(its 4,865 IK calls, half its CPU, are what is left).
 """
 
 from __future__ import annotations
