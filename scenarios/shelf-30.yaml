@@ -6,7 +6,9 @@
 domain: ../domains/baxter-clutter.yaml
 seed: 330                           # planner seed (OMPL's RNG): runs reproduce
 description: Retrieve a target from the back rows of a shelf, side grasps only beneath a board.
-limits: {depth: 30, motion_time_s: 1.0}  # solved at d = 20 idle (README, "Dense runs"); under load see there
+# Each motion query ends on its 5,000 checks (what 1 s buys idle), the clock only a net 10x wider:
+# with the paper's 1 s on the clock, a loaded machine cut queries short and the run went otherwise.
+limits: {depth: 30, motion_time_s: 10.0, motion_checks: 5000}  # solved at d = 20 (README, "Dense runs")
 grasps: [side]                      # top grasps are impossible beneath the board
 # The shelf is shallower and further back than the default table (x 0.66..0.91): a horizontal hand
 # reaches x 0.55..0.92 at this height, and must carry objects out past the board's front edge.

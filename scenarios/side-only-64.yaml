@@ -13,7 +13,8 @@
 domain: ../domains/baxter-clutter.yaml
 seed: 164                           # planner seed (OMPL's RNG): runs reproduce
 description: Retrieve a target from 64 objects with side grasps only (the paper's setting).
-limits: {depth: 30, motion_time_s: 1.0}  # 30 graphs bound the wait
+# 5,000 checks end each query (1 s idle), the clock only a net 10x wider, so load cannot change the run
+limits: {depth: 30, motion_time_s: 10.0, motion_checks: 5000}  # 30 graphs bound the wait
 grasps: [side]                      # the paper's grasps: horizontal (or descending), from the side
 # 10 cm deeper than the default (x 0.45..0.90, front edge unchanged): the scatter at 2 cm does not
 # fit 64 objects on the default table (at 1.8 cm: placed 63).  Reach map of side grasps on an empty
