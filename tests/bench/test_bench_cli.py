@@ -60,3 +60,11 @@ def test_bad_options_are_input_errors(tmp_path: Path) -> None:
                  ["--grasps", "diagonal"], ["--layout", "heap"], ["--profile", "tidy"], ["--idle-retries", "-1"]):
         result = runner.invoke(cli, ["bench", *args, "--out", str(tmp_path)])
         assert result.exit_code == 2, (args, result.output)
+
+
+def test_runs_the_clock_cut_are_named_after_the_tables() -> None:
+    from tmp_idan_cli.cli.commands.bench import clock_note
+
+    assert clock_note([{"mp_cut_by_clock": 0}, {"mp_cut_by_clock": None}, {}]) is None
+    note = clock_note([{"mp_cut_by_clock": 3}, {"mp_cut_by_clock": 0}, {"mp_cut_by_clock": 2}])
+    assert note is not None and note.startswith("2 of 3 runs") and "(5 in all" in note

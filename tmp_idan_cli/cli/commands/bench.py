@@ -172,3 +172,16 @@ def bench(objects: tuple[int, ...], runs: int, seed: int, selection: tuple[str, 
     plots = write_plots(rows, out_dir, selection[0]) + write_tables(rows, out_dir)
     out.print(f"{result.ran} runs in {result.wall_s:.1f} s ({result.skipped} resumed); rows in {out_dir}/runs.csv "
               f"and runs.json; plots and tables: {', '.join(p.name for p in plots) or 'none'}")
+    note = clock_note(rows)
+    if note:
+        out.print(f"[yellow]{note}[/]")
+
+
+def clock_note(rows: list[dict[str, Any]]) -> str | None:
+    """A warning if the clock ended some run's motion queries before their checks (a loaded machine)."""
+    cut = [r for r in rows if r.get("mp_cut_by_clock")]
+    if not cut:
+        return None
+    return (f"{len(cut)} of {len(rows)} runs had motion queries ended by the clock before their check budget "
+            f"({sum(r['mp_cut_by_clock'] for r in cut)} in all, column mp_cut_by_clock): those rows may not "
+            "reproduce with the same seed; fewer --workers or a quieter machine avoid it")
