@@ -8,6 +8,8 @@ everything else (IK, planning, execution, the put-back) runs for real.
 
 from __future__ import annotations
 
+import math
+
 from interface_scenes import FREE, LIMITS
 
 from tmp_idan_cli.perception.scene_perception import Location
@@ -37,7 +39,7 @@ def test_refused_preconditions_move_nothing(free_scene) -> None:  # type: ignore
 
 
 def test_fingers_that_close_on_nothing_fail_the_pick_with_an_empty_hand(free_scene, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    monkeypatch.setattr(free_scene.toolkit, "approach_and_close", lambda *args: False)
+    monkeypatch.setattr(free_scene.toolkit, "approach_and_close", lambda *args, **kwargs: False)
     ack = free_scene.execute(Task("pick", "red", Arm.RIGHT))
     assert ack.status is AckStatus.EXECUTION_FAILED, ack.message
     assert ack.message == "the fingers closed on nothing: red moved"
@@ -89,3 +91,44 @@ def test_an_object_that_came_by_handover_is_handed_back_when_its_hand_cannot_set
     assert free_scene.sim.holding(Arm.RIGHT) is None and free_scene.sim.holding(Arm.LEFT) is None
     assert free_scene.knowledge.location("g1") is Location.TABLE
     assert ack.message.endswith("; put back where it was picked")
+
+
+def _teleport(sim, object_id: str, xy: tuple[float, float]) -> None:  # type: ignore[no-untyped-def]
+    (_, _, z), orn = sim.object_pose(object_id)
+    sim.p.resetBasePositionAndOrientation(sim.bodies.objects[object_id], (*xy, z), orn, physicsClientId=sim.client)
+
+
+def test_the_approach_is_checked_again_only_when_the_transit_moved_something(free_scene) -> None:  # type: ignore[no-untyped-def]
+    from tmp_idan_cli.tmp_interface.pick import _approach_still_clear, approach_and_lift, grasp_plans, preshaped
+
+    tk, sim = free_scene.toolkit, free_scene.sim
+    tk.refresh()
+    gp = grasp_plans(tk, "red", Arm.RIGHT)[0]
+    with preshaped(tk, Arm.RIGHT, gp.grasp):
+        approach, _ = approach_and_lift(tk, gp, "red", Arm.RIGHT)
+    assert _approach_still_clear(tk, Arm.RIGHT, approach, "red")()  # nothing moved
+    still_clear = _approach_still_clear(tk, Arm.RIGHT, approach, "red")
+    _teleport(sim, "g1", (0.60, 0.32))  # moved 14 cm, away from red's approach
+    assert still_clear()
+    still_clear = _approach_still_clear(tk, Arm.RIGHT, approach, "red")
+    # where a finger comes down beside red (a top grasp's heading is its finger axis)
+    assert gp.grasp.kind == "top"
+    (rx, ry, _), _ = sim.object_pose("red")
+    _teleport(sim, "g1", (rx + 0.035 * math.cos(gp.grasp.heading), ry + 0.035 * math.sin(gp.grasp.heading)))
+    assert not still_clear()
+
+
+def test_a_pick_whose_approach_was_blocked_on_the_way_backs_out_without_approaching(free_scene, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    tk, sim = free_scene.toolkit, free_scene.sim
+    start = sim.arm_config(Arm.RIGHT)
+    real = tk.approach_and_close
+    monkeypatch.setattr(tk, "approach_and_close",
+                        lambda *args, **kwargs: real(*args, **{**kwargs, "still_clear": lambda: False}))
+    red_before, _ = sim.object_pose("red")
+    ack = free_scene.execute(Task("pick", "red", Arm.RIGHT))
+    assert ack.status is AckStatus.EXECUTION_FAILED and "brushed a neighbour into its approach" in ack.message
+    assert ack.executions == 2  # to the pre-grasp and back the same way: no approach
+    assert sim.holding(Arm.RIGHT) is None and free_scene.knowledge.location("red") is Location.TABLE
+    assert max(abs(a - b) for a, b in zip(sim.arm_config(Arm.RIGHT), start)) < 0.05
+    red_after, _ = sim.object_pose("red")
+    assert max(abs(a - b) for a, b in zip(red_before, red_after)) < 0.002

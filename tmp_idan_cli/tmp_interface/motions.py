@@ -209,10 +209,12 @@ class MotionToolkit:
 
     def approach_and_close(self, episode: Episode, arm: Arm, path: Sequence[Sequence[float]],
                            approach: Sequence[Sequence[float]], object_id: str,
-                           fingers: tuple[float, float] | None = None) -> bool:
+                           fingers: tuple[float, float] | None = None,
+                           still_clear: Callable[[], bool] | None = None) -> bool | None:
         """Go to the pre-grasp, approach slowly and close the fingers; whether they hold the object.
 
         ``fingers`` pre-shapes the hand (opened only as wide as the grasp needs) before it moves.
+        ``still_clear`` is asked at the pre-grasp: if it says no, the hand goes no further (``None``).
 
         When they close on nothing the fingers are opened again and the knowledge base refreshed,
         so the caller only has to say what failed.
@@ -221,6 +223,8 @@ class MotionToolkit:
         if fingers is not None:
             self.timed(episode, lambda: sim.shape_gripper(arm, fingers))
         self.execute(episode, arm, path)
+        if still_clear is not None and not still_clear():
+            return None
         self.execute(episode, arm, approach, slow=True)
         self.timed(episode, lambda: sim.close_gripper(arm))
         if sim.fingers_touch(arm, object_id):

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import contextlib
+import math
 from dataclasses import dataclass
-from typing import Iterator
+from typing import Callable, Iterator
 
+from tmp_idan_cli.motion.path_check import first_invalid
+from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
 from tmp_idan_cli.task_planner.protocol import Acknowledgement, AckStatus, Task
@@ -28,6 +31,9 @@ from tmp_idan_cli.tmp_interface.recovery import retreat_to_home
 # them ends no_feasible_state after 8 moved).
 DESCENT_CLEARANCE = 0.005
 MAX_PLANNED_GRASPS = 3  # motion queries per pick before giving up: a blocked object stays blocked
+# An object moved farther than this while the arm went to the pre-grasp was brushed by it: the
+# approach, checked before, is checked again on the scene as it is now (perception's jitter is < 1 mm).
+BRUSHED = 0.003
 LIFTED_MARGIN = 0.04  # the object's base must be this far above the table top after the lift
 
 
@@ -121,6 +127,26 @@ def _keeps_clear(tk: MotionToolkit, arm: Arm, approach: list[Config], object_id:
         return not any(tk.world.objects_within(arm, q, DESCENT_CLEARANCE, (object_id,)) for q in approach)
 
 
+def _approach_still_clear(tk: MotionToolkit, arm: Arm, approach: list[Config], object_id: str) -> Callable[[], bool]:
+    """Asked at the pre-grasp: the scene observed again, whether the approach planned before is still clear.
+
+    The way to the pre-grasp may brush a neighbour into the approach.  Driven in regardless, the hand
+    penetrated it and the contact threw four objects, the target among them, a metre off a 20-object
+    columns table (two neighbours had moved 12 mm)."""
+    before = {oid: o.position for oid, o in tk.kb.observation.objects.items()}
+
+    def still_clear() -> bool:
+        tk.refresh()
+        now = tk.kb.observation.objects
+        if all(math.dist(p, now[oid].position) <= BRUSHED for oid, p in before.items() if oid in now):
+            return True
+        world = tk.world
+        with world.saved(), world.touching_allowed(arm, object_id):
+            return first_invalid(lambda q: world.is_valid(arm, q), approach, resolution_of(world.space(arm))) is None
+
+    return still_clear
+
+
 def pick(tk: MotionToolkit, task: Task) -> Acknowledgement:
     ep = Episode()
     arm, oid = task.arm, task.object_id
@@ -159,7 +185,16 @@ def _execute(tk: MotionToolkit, ep: Episode, task: Task, gp: GraspPlan, path, ap
     arm, oid, sim = task.arm, task.object_id, tk.sim
     o = tk.kb.obj(oid)
     tk.picked_from[oid] = (o.position[0], o.position[1], o.position[2] - o.spec.full_height / 2)
-    if not tk.approach_and_close(ep, arm, path, approach, oid, gp.fingers(arm)):
+    held = tk.approach_and_close(ep, arm, path, approach, oid, gp.fingers(arm),
+                                 still_clear=_approach_still_clear(tk, arm, approach, oid))
+    if held is None:
+        # back the way the arm came: straight up from there, the hand caught the brushed neighbour
+        # beside it and knocked it over (the same table)
+        tk.execute(ep, arm, list(path)[::-1], slow=True)
+        tk.refresh()
+        return acknowledge(AckStatus.EXECUTION_FAILED, task, ep,
+                           f"the way to the pre-grasp of {oid} brushed a neighbour into its approach; not approached")
+    if not held:
         # Back out the way the hand came and go home: left among the objects, the arm made every
         # later query of both arms fail (a 20-object columns table: 4 idle graphs, then no_feasible_state).
         tk.execute(ep, arm, approach[::-1], slow=True)
