@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass
 from typing import Callable, Iterator
 
-from tmp_idan_cli.motion.path_check import first_invalid
+from tmp_idan_cli.motion.path_check import path_is_valid
 from tmp_idan_cli.motion.protocol import resolution_of
 from tmp_idan_cli.perception.scene_perception import Location
 from tmp_idan_cli.schema.domain import Arm
@@ -142,7 +142,8 @@ def _approach_still_clear(tk: MotionToolkit, arm: Arm, approach: list[Config], o
             return True
         world = tk.world
         with world.saved(), world.touching_allowed(arm, object_id):
-            return first_invalid(lambda q: world.is_valid(arm, q), approach, resolution_of(world.space(arm))) is None
+            space = world.space(arm)
+            return path_is_valid(space, approach, resolution_of(space))
 
     return still_clear
 

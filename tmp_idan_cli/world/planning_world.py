@@ -239,10 +239,7 @@ class PlanningWorld(ClientQueries):
 
     def is_valid(self, arm: Arm, q: Sequence[float], ignored: frozenset[int] = frozenset()) -> bool:
         """Whether the robot (and what it carries) is free of collisions with the arm at ``q``."""
-        for cp in self.contacts_at(arm, q):
-            if cp[1] not in ignored and cp[2] not in ignored:
-                return False
-        return True
+        return _only_ignored(self.contacts_at(arm, q), ignored)
 
     def colliding_objects(self, arm: Arm, q: Sequence[float]) -> set[str]:
         """Objects the robot or its load penetrates with the arm at ``q`` (for blocker analysis)."""
@@ -252,7 +249,7 @@ class PlanningWorld(ClientQueries):
                                        ignored: frozenset[int] = frozenset()) -> tuple[bool, set[str]]:
         """``is_valid(arm, q, ignored)`` and ``colliding_objects(arm, q)`` from one collision query."""
         contacts = self.contacts_at(arm, q)
-        return all(cp[1] in ignored or cp[2] in ignored for cp in contacts), self._objects_in(contacts)
+        return _only_ignored(contacts, ignored), self._objects_in(contacts)
 
     def _objects_in(self, contacts: list[tuple]) -> set[str]:  # type: ignore[type-arg]
         found: set[str] = set()
@@ -380,3 +377,8 @@ class ArmSpace:
         # is_valid left the arm at q and its load carried there
         return (not self.load_clearance
                 or self.world.near_the_load_as_it_stands(self.arm, self.load_clearance) <= self._load_may_near)
+
+
+def _only_ignored(contacts: list[tuple], ignored: frozenset[int]) -> bool:  # type: ignore[type-arg]
+    """Whether every contact involves an ignored body: what "valid" means for a configuration."""
+    return all(cp[1] in ignored or cp[2] in ignored for cp in contacts)
